@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.22)
+project(hexswarm VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HEXSWARM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(HEXSWARM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+include(cmake/HexswarmWarnings.cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+
+# The DDS vendors are optional; see cmake/HexswarmDds.cmake.
+include(cmake/HexswarmDds.cmake)
+
+add_subdirectory(drone_agent)
+add_subdirectory(ground_world)
+
+if(HEXSWARM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

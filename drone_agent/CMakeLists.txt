@@ -1,0 +1,30 @@
+# The agent: a pure exploration core (std + Eigen, no DDS) and the transports
+# that wire it to other drones.
+
+add_library(hexswarm_core
+  src/core/grid.cc
+  src/core/messages.cc
+  src/core/rng.cc
+  src/core/drone_map.cc
+  src/core/path_planner.cc
+  src/core/agent_params.cc
+  src/core/zones.cc
+  src/core/intent_table.cc
+  src/core/rnn_coordinator.cc
+  src/core/pso_coordinator.cc
+  src/core/drone_agent.cc
+)
+add_library(hexswarm::core ALIAS hexswarm_core)
+target_include_directories(hexswarm_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(hexswarm_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE hexswarm::warnings)
+
+add_library(hexswarm_transport_inprocess
+  src/transport/in_process_transport.cc
+)
+add_library(hexswarm::transport_inprocess ALIAS hexswarm_transport_inprocess)
+target_link_libraries(hexswarm_transport_inprocess
+  PUBLIC hexswarm::core
+  PRIVATE hexswarm::warnings)

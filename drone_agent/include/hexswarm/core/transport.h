@@ -1,0 +1,39 @@
+// The swarm transport: how one drone's messages reach the others. The core
+// depends only on this interface; in-process, Fast DDS and Cyclone DDS are
+// adapters behind it.
+#ifndef HEXSWARM_CORE_TRANSPORT_H_
+#define HEXSWARM_CORE_TRANSPORT_H_
+
+#include <string>
+#include <vector>
+
+#include "hexswarm/core/messages.h"
+
+namespace hexswarm {
+
+// A short-range neighbourhood: the zone a drone publishes in and the zones it
+// listens to. Zones are a coarse filter; the exact radius is enforced by the
+// receiver.
+struct Neighbourhood {
+  std::int32_t own_zone = 0;
+  std::vector<std::int32_t> listen_zones;
+};
+
+// One drone's endpoint. Publish* send; Take* return what arrived since the
+// last call, in arrival order. Errors are hexswarm::TransportError.
+class SwarmTransport {
+ public:
+  virtual ~SwarmTransport() = default;
+  virtual void PublishMapDelta(const MapDelta& delta) = 0;
+  virtual void PublishIntent(const Intent& intent) = 0;
+  virtual std::vector<MapDelta> TakeMapDeltas() = 0;
+  virtual std::vector<Intent> TakeIntents() = 0;
+  // Moves this endpoint's short-range traffic to another neighbourhood.
+  virtual void SetNeighbourhood(const Neighbourhood& hood) = 0;
+  // "inprocess", "fastdds", "cyclonedds".
+  virtual std::string Implementation() const = 0;
+};
+
+}  // namespace hexswarm
+
+#endif  // HEXSWARM_CORE_TRANSPORT_H_
