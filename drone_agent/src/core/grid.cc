@@ -11,17 +11,17 @@
 namespace hexswarm {
 namespace {
 
-struct Axial {
+struct AxialCoord {
   int q;
   int r;
 };
 
-Axial ToAxial(int x, int y) { return {x, y - (x - (x & 1)) / 2}; }
-void FromAxial(Axial a, int* x, int* y) {
+AxialCoord ToAxial(int x, int y) { return {x, y - (x - (x & 1)) / 2}; }
+void FromAxial(AxialCoord a, int* x, int* y) {
   *x = a.q;
   *y = a.r + (a.q - (a.q & 1)) / 2;
 }
-int HexDistance(Axial a, Axial b) {
+int HexDistance(AxialCoord a, AxialCoord b) {
   const int dq = a.q - b.q;
   const int dr = a.r - b.r;
   return (std::abs(dq) + std::abs(dr) + std::abs(dq + dr)) / 2;
@@ -90,7 +90,7 @@ void Grid::BuildHex() {
     for (int x = 0; x < width(); ++x) {
       const CellIndex c = Index(x, y);
       centre_[c] = Eigen::Vector2d(x * half_sqrt3, y + 0.5 * (x & 1));
-      const Axial a = ToAxial(x, y);
+      const AxialCoord a = ToAxial(x, y);
       for (int d = 0; d < 6; ++d) {
         int nx = 0;
         int ny = 0;
@@ -113,13 +113,13 @@ void Grid::BuildSubareas() {
       if (kind() == GridKind::kSquare) {
         key = {x / k, y / k};
       } else {
-        const Axial a = ToAxial(x, y);
+        const AxialCoord a = ToAxial(x, y);
         const int a0 = FloorDiv(a.q, k);
         const int b0 = FloorDiv(a.r, k);
         std::tuple<int, int, int> best{1 << 30, 0, 0};
         for (int la = a0 - 1; la <= a0 + 2; ++la) {
           for (int lb = b0 - 1; lb <= b0 + 2; ++lb) {
-            const Axial centre{la * k, lb * k};
+            const AxialCoord centre{la * k, lb * k};
             const std::tuple<int, int, int> cand{HexDistance(a, centre),
                                                  a.q - centre.q, a.r - centre.r};
             if (cand < best) {

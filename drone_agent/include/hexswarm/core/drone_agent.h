@@ -1,0 +1,125 @@
+// One drone: its map, its exploration state (the paper's Algorithm 1) and its
+// coordinator (Algorithm 2 or PSO). Pure logic: the caller hands it what the
+// transport delivered and the world's observation, and sends what it returns.
+//
+// A step, for a drone, is:
+//   1. take the messages of the previous step (dropped while the link is down;
+//      map deltas from farther than the radius are ignored);
+//   2. mark its cell visited and sense its neighbours: an obstacle is recorded
+//      wherever it is seen, a free neighbour becomes a frontier if it lies in
+//      the drone's current subarea (Algorithm 1, line 3);
+//   3. exploring state while the subarea it explores has frontiers: go to a
+//      neighbouring frontier of that subarea in preference order, else along
+//      A* to its nearest frontier (the path may cross other subareas; the
+//      drone keeps to the subarea it started). When it is done, it explores
+//      the subarea it stands in if that has frontiers; otherwise moving
+//      state: ask the coordinator;
+//   4. return the move, the map delta (changes since its last delta) and the
+//      intent for this step.
+#ifndef HEXSWARM_CORE_DRONE_AGENT_H_
+#define HEXSWARM_CORE_DRONE_AGENT_H_
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "hexswarm/core/agent_params.h"
+#include "hexswarm/core/coordinator.h"
+#include "hexswarm/core/drone_map.h"
+#include "hexswarm/core/grid.h"
+#include "hexswarm/core/intent_table.h"
+#include "hexswarm/core/messages.h"
+#include "hexswarm/core/path_planner.h"
+
+namespace hexswarm {
+
+enum class DroneState : std::uint8_t { kExploring = 0, kMoving = 1, kIdle = 2 };
+
+// Messages refused on receipt, by reason (never applied).
+struct RxDrops {
+  std::uint64_t bad_cell = 0;       // a cell or position outside the map
+  std::uint64_t bad_sender = 0;     // unknown drone id, or our own id
+  std::uint64_t stale = 0;          // sequence not newer than the last one
+  std::uint64_t oversize = 0;       // more cells than the map has
+  std::uint64_t total() const { return bad_cell + bad_sender + stale + oversize; }
+};
+
+struct StepOutput {
+  Move move;
+  std::optional<MapDelta> delta;
+  std::optional<Intent> intent;
+};
+
+class DroneAgent {
+ public:
+  DroneAgent(const Grid& grid, const AgentParams& params, DroneId id,
+             int num_drones, std::uint64_t seed);
+  DroneAgent(const DroneAgent&) = delete;
+  DroneAgent& operator=(const DroneAgent&) = delete;
+  DroneAgent(DroneAgent&&) = default;
+
+  // Buffer what arrived; checked now, applied at the next Act.
+  void Receive(const MapDelta& delta);
+  void Receive(const Intent& intent);
+
+  StepOutput Act(const Observation& obs);
+
+  DroneId id() const { return id_; }
+  const DroneMap& map() const { return map_; }
+  DroneState state() const { return state_; }
+  CellIndex position() const { return position_; }
+  const RxDrops& drops() const { return drops_; }
+  const IntentTable& intents() const { return intents_; }
+  SubareaId target_subarea() const { return coordinator_->target(); }
+
+ private:
+  struct LogEntry {
+    Step step;
+    CellIndex cell;
+    CellState state;
+    bool own;
+  };
+
+  void ProcessInbox();
+  void Learn(CellIndex c, CellState s, bool own);
+  void Sense(const Observation& obs);
+  bool ExploreStep(Decision* out);
+  std::optional<MapDelta> ComposeDelta(bool recovered);
+  Intent ComposeIntent(const Decision& d) const;
+
+  const Grid* grid_;
+  AgentParams params_;
+  DroneId id_;
+  int num_drones_;
+  DroneMap map_;
+  PathPlanner planner_;
+  IntentTable intents_;
+  std::unique_ptr<Coordinator> coordinator_;
+
+  Step step_ = 0;
+  CellIndex position_ = kNoCell;
+  DroneState state_ = DroneState::kExploring;
+  SubareaId explore_subarea_ = kNoSubarea;  // the subarea being explored
+  std::vector<CellIndex> path_;  // cached A* path while exploring
+  std::size_t path_pos_ = 0;
+  std::vector<CellIndex> goals_;
+
+  bool link_up_ = true;
+  Step down_since_ = -1;
+  Step resync_asked_ = -1;  // earliest step a neighbour asked us to resend
+  std::vector<LogEntry> log_;
+  std::size_t sent_upto_ = 0;
+  std::uint32_t delta_seq_ = 0;
+  std::uint32_t intent_seq_ = 0;
+
+  std::vector<MapDelta> delta_inbox_;
+  std::vector<Intent> intent_inbox_;
+  std::vector<std::int64_t> last_delta_seq_;  // per sender, -1: none yet
+  std::vector<std::int64_t> last_intent_seq_;
+  RxDrops drops_;
+};
+
+}  // namespace hexswarm
+
+#endif  // HEXSWARM_CORE_DRONE_AGENT_H_

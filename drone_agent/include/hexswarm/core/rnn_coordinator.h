@@ -1,0 +1,65 @@
+// Reverse-nearest-neighbour coordination (the paper's Algorithm 2) and its
+// weighted variant. For every open cell U_j the drone can reach:
+//
+//   cost(D_i, U_j) = g(i, j) + h(i, j) + alpha * S(U_j)
+//                    [ - beta * W_Sj / |subarea of U_j| ]        (weighted)
+//
+// g: path length on the drone's own map, h: straight-line distance,
+// S: drones (other than this one) whose latest intent approaches U_j's
+// subarea, W: open cells of that subarea as known (own map, or fewer if a
+// peer reported fewer), |subarea|: its real number of cells. The drone steps
+// towards the cheapest cell.
+//
+// Timestamp mechanism (decision_delay): a drone's claim on its target carries
+// the step it was made; on its own target a drone counts only the claims that
+// are older than its own (ties: lower id), and a switch to another subarea
+// happens only when that subarea is still the best one iteration later. Both
+// together break the symmetric oscillation of the paper's Fig. 4.
+//
+// End game (endgame_bidding): once the open cells the drone knows are at most
+// endgame_factor x drones, the open cells are auctioned in index order, each
+// to the nearest (straight line, ties: lower id) drone not yet given one; a
+// drone that gets a cell goes there, one that gets none falls back to RNN.
+#ifndef HEXSWARM_CORE_RNN_COORDINATOR_H_
+#define HEXSWARM_CORE_RNN_COORDINATOR_H_
+
+#include <vector>
+
+#include "hexswarm/core/agent_params.h"
+#include "hexswarm/core/coordinator.h"
+
+namespace hexswarm {
+
+class RnnCoordinator final : public Coordinator {
+ public:
+  RnnCoordinator(const Grid& grid, const AgentParams& params, int num_drones);
+
+  Decision Decide(const CoordinationInput& in) override;
+  void OnExploring(SubareaId subarea, Step step) override;
+  SubareaId target() const override { return target_; }
+  Step since() const override { return since_; }
+
+  // Exposed for tests: the per-subarea penalty alpha*S - beta*W/size that
+  // the last Decide used.
+  const std::vector<double>& last_penalty() const { return penalty_; }
+
+ private:
+  void ComputePenalties(const CoordinationInput& in);
+  CellIndex EndgameCell(const CoordinationInput& in);
+  void SetTarget(SubareaId s, Step step);
+
+  const Grid* grid_;
+  AgentParams params_;
+  int num_drones_;
+  SubareaId target_ = kNoSubarea;
+  Step since_ = 0;
+  SubareaId pending_ = kNoSubarea;
+  std::vector<int> approaching_;  // S per subarea
+  std::vector<int> reported_open_;
+  std::vector<double> penalty_;
+  std::vector<char> assigned_;
+};
+
+}  // namespace hexswarm
+
+#endif  // HEXSWARM_CORE_RNN_COORDINATOR_H_

@@ -1,0 +1,278 @@
+#include "hexswarm/core/drone_agent.h"
+
+#include <algorithm>
+#include <tuple>
+
+#include "hexswarm/core/pso_coordinator.h"
+#include "hexswarm/core/rnn_coordinator.h"
+
+namespace hexswarm {
+namespace {
+
+constexpr std::uint64_t kPsoStreamTag = 0x70736f;  // "pso"
+
+std::unique_ptr<Coordinator> MakeCoordinator(const Grid& grid,
+                                             const AgentParams& params,
+                                             DroneId id, int num_drones,
+                                             std::uint64_t seed) {
+  if (params.algorithm == Algorithm::kPso) {
+    return std::make_unique<PsoCoordinator>(
+        grid, params, num_drones,
+        Rng(seed, MixStream(kPsoStreamTag, static_cast<std::uint64_t>(id))));
+  }
+  return std::make_unique<RnnCoordinator>(grid, params, num_drones);
+}
+
+}  // namespace
+
+DroneAgent::DroneAgent(const Grid& grid, const AgentParams& params, DroneId id,
+                       int num_drones, std::uint64_t seed)
+    : grid_(&grid),
+      params_(params),
+      id_(id),
+      num_drones_(num_drones),
+      map_(grid),
+      planner_(grid),
+      intents_(num_drones),
+      coordinator_(MakeCoordinator(grid, params, id, num_drones, seed)),
+      last_delta_seq_(static_cast<std::size_t>(num_drones), -1),
+      last_intent_seq_(static_cast<std::size_t>(num_drones), -1) {}
+
+void DroneAgent::Receive(const MapDelta& delta) {
+  const int n = grid_->num_cells();
+  if (delta.sender < 0 || delta.sender >= num_drones_ || delta.sender == id_) {
+    ++drops_.bad_sender;
+    return;
+  }
+  if (delta.cells.size() > static_cast<std::size_t>(n)) {
+    ++drops_.oversize;
+    return;
+  }
+  if (delta.sender_cell < 0 || delta.sender_cell >= n) {
+    ++drops_.bad_cell;
+    return;
+  }
+  for (const CellUpdate& u : delta.cells) {
+    if (u.cell < 0 || u.cell >= n || u.state > CellState::kObstacle) {
+      ++drops_.bad_cell;
+      return;
+    }
+  }
+  std::int64_t& last = last_delta_seq_[delta.sender];
+  if (static_cast<std::int64_t>(delta.sequence) <= last) {
+    ++drops_.stale;
+    return;
+  }
+  last = delta.sequence;
+  delta_inbox_.push_back(delta);
+}
+
+void DroneAgent::Receive(const Intent& intent) {
+  const int n = grid_->num_cells();
+  if (intent.sender < 0 || intent.sender >= num_drones_ || intent.sender == id_) {
+    ++drops_.bad_sender;
+    return;
+  }
+  const auto bad_sub = [&](SubareaId s) {
+    return s != kNoSubarea && (s < 0 || s >= grid_->num_subareas());
+  };
+  if (intent.position < 0 || intent.position >= n ||
+      (intent.target_cell != kNoCell &&
+       (intent.target_cell < 0 || intent.target_cell >= n)) ||
+      bad_sub(intent.target_subarea) || bad_sub(intent.current_subarea) ||
+      intent.target_unexplored > n || intent.current_unexplored > n) {
+    ++drops_.bad_cell;
+    return;
+  }
+  std::int64_t& last = last_intent_seq_[intent.sender];
+  if (static_cast<std::int64_t>(intent.sequence) <= last) {
+    ++drops_.stale;
+    return;
+  }
+  last = intent.sequence;
+  intent_inbox_.push_back(intent);
+}
+
+void DroneAgent::Learn(CellIndex c, CellState s, bool own) {
+  if (map_.Merge(c, s)) log_.push_back({step_, c, s, own});
+}
+
+void DroneAgent::ProcessInbox() {
+  // Apply in a fixed order whatever order the transport delivered them in.
+  std::sort(delta_inbox_.begin(), delta_inbox_.end(),
+            [](const MapDelta& a, const MapDelta& b) {
+              return std::tie(a.sender, a.sequence) < std::tie(b.sender, b.sequence);
+            });
+  for (const MapDelta& d : delta_inbox_) {
+    if (grid_->Euclidean(d.sender_cell, position_) > params_.radius) continue;
+    for (const CellUpdate& u : d.cells) Learn(u.cell, u.state, false);
+    if (d.resync_since >= 0) {
+      resync_asked_ = resync_asked_ < 0 ? d.resync_since
+                                        : std::min(resync_asked_, d.resync_since);
+    }
+  }
+  for (const Intent& i : intent_inbox_) intents_.Update(i);
+  delta_inbox_.clear();
+  intent_inbox_.clear();
+}
+
+void DroneAgent::Sense(const Observation& obs) {
+  Learn(position_, CellState::kVisited, true);
+  const SubareaId sub = grid_->SubareaOf(position_);
+  const CellIndex* nbs = grid_->SenseNeighbours(position_);
+  for (int d = 0; d < grid_->num_sense_dirs(); ++d) {
+    const CellIndex nb = nbs[d];
+    if (nb == kNoCell) continue;
+    if (obs.obstacle_mask & (1u << d)) {
+      Learn(nb, CellState::kObstacle, true);
+    } else if (grid_->SubareaOf(nb) == sub && map_.At(nb) == CellState::kUnexplored) {
+      Learn(nb, CellState::kFrontier, true);
+    }
+  }
+}
+
+bool DroneAgent::ExploreStep(Decision* out) {
+  // Keep exploring the subarea we started on, even where the shortest path
+  // to its frontiers leaves it for a while; when it is done, explore the
+  // subarea we stand in if it has frontiers.
+  SubareaId sub = explore_subarea_;
+  if (sub == kNoSubarea || map_.Frontiers(sub) == 0) {
+    sub = grid_->SubareaOf(position_);
+    path_.clear();
+  }
+  if (map_.Frontiers(sub) == 0) {
+    explore_subarea_ = kNoSubarea;
+    return false;
+  }
+  explore_subarea_ = sub;
+  coordinator_->OnExploring(sub, step_);
+  out->target_subarea = sub;
+  // A neighbouring frontier of the subarea, in preference order.
+  const CellIndex* nbs = grid_->MoveNeighbours(position_);
+  for (int d = 0; d < grid_->num_move_dirs(); ++d) {
+    const CellIndex nb = nbs[d];
+    if (nb != kNoCell && map_.At(nb) == CellState::kFrontier &&
+        grid_->SubareaOf(nb) == sub) {
+      path_.clear();
+      out->next = out->target_cell = nb;
+      return true;
+    }
+  }
+  // Follow the cached A* path while its goal is still a frontier.
+  const bool cached = path_pos_ < path_.size() &&
+                      map_.At(path_.back()) == CellState::kFrontier &&
+                      grid_->SubareaOf(path_.back()) == sub &&
+                      map_.Passable(path_[path_pos_]) &&
+                      grid_->AreMoveNeighbours(position_, path_[path_pos_]);
+  if (!cached) {
+    goals_.clear();
+    for (CellIndex c : grid_->SubareaCells(sub)) {
+      if (map_.At(c) == CellState::kFrontier) goals_.push_back(c);
+    }
+    path_pos_ = 0;
+    if (!planner_.AStar(map_, position_, goals_, &path_) || path_.empty()) {
+      path_.clear();
+      explore_subarea_ = kNoSubarea;
+      return false;
+    }
+  }
+  out->target_cell = path_.back();
+  out->next = path_[path_pos_++];
+  return true;
+}
+
+std::optional<MapDelta> DroneAgent::ComposeDelta(bool recovered) {
+  MapDelta delta;
+  for (std::size_t i = sent_upto_; i < log_.size(); ++i) {
+    if (log_[i].own || params_.relay) {
+      delta.cells.push_back({log_[i].cell, log_[i].state});
+    }
+  }
+  if (resync_asked_ >= 0) {
+    // What a recovering neighbour missed: every change since it went down.
+    auto first = std::lower_bound(
+        log_.begin(), log_.end(), resync_asked_,
+        [](const LogEntry& e, Step s) { return e.step < s; });
+    for (auto it = first; it != log_.end(); ++it) {
+      delta.cells.push_back({it->cell, it->state});
+    }
+    std::sort(delta.cells.begin(), delta.cells.end(),
+              [](const CellUpdate& a, const CellUpdate& b) {
+                return std::tie(a.cell, a.state) > std::tie(b.cell, b.state);
+              });
+    delta.cells.erase(std::unique(delta.cells.begin(), delta.cells.end(),
+                                  [](const CellUpdate& a, const CellUpdate& b) {
+                                    return a.cell == b.cell;
+                                  }),
+                      delta.cells.end());
+    std::reverse(delta.cells.begin(), delta.cells.end());
+    resync_asked_ = -1;
+  }
+  sent_upto_ = log_.size();
+  if (delta.cells.empty() && !recovered) return std::nullopt;
+  delta.sender = id_;
+  delta.sequence = delta_seq_++;
+  delta.step = step_;
+  delta.sender_cell = position_;
+  delta.resync_since = recovered ? down_since_ : -1;
+  return delta;
+}
+
+Intent DroneAgent::ComposeIntent(const Decision& d) const {
+  Intent intent;
+  intent.sender = id_;
+  intent.step = step_;
+  intent.position = position_;
+  intent.target_subarea = coordinator_->target();
+  intent.target_cell = d.target_cell;
+  intent.since = coordinator_->since();
+  intent.target_unexplored =
+      intent.target_subarea >= 0 ? map_.OpenCells(intent.target_subarea) : -1;
+  intent.current_subarea = grid_->SubareaOf(position_);
+  intent.current_unexplored = map_.OpenCells(intent.current_subarea);
+  return intent;
+}
+
+StepOutput DroneAgent::Act(const Observation& obs) {
+  step_ = obs.step;
+  position_ = obs.position;
+  bool recovered = false;
+  if (!obs.link_up) {
+    delta_inbox_.clear();
+    intent_inbox_.clear();
+    if (link_up_) down_since_ = step_;
+    link_up_ = false;
+  } else {
+    recovered = !link_up_;
+    link_up_ = true;
+    ProcessInbox();
+  }
+  Sense(obs);
+
+  Decision decision;
+  decision.next = position_;
+  if (ExploreStep(&decision)) {
+    state_ = DroneState::kExploring;
+  } else {
+    path_.clear();
+    const CoordinationInput in{&map_, &intents_, &planner_, id_, position_, step_};
+    decision = coordinator_->Decide(in);
+    state_ = decision.next == position_ ? DroneState::kIdle : DroneState::kMoving;
+  }
+
+  StepOutput out;
+  out.move = Move{id_, step_, decision.next};
+  if (!link_up_) return out;
+  if (params_.map_sharing) out.delta = ComposeDelta(recovered);
+  // qrnn communicates only in the moving state; the others every step.
+  const bool send_intent =
+      params_.algorithm != Algorithm::kQrnn || state_ != DroneState::kExploring;
+  if (send_intent) {
+    Intent intent = ComposeIntent(decision);
+    intent.sequence = intent_seq_++;
+    out.intent = intent;
+  }
+  return out;
+}
+
+}  // namespace hexswarm

@@ -1,0 +1,33 @@
+#include "hexswarm/core/drone_map.h"
+
+namespace hexswarm {
+
+DroneMap::DroneMap(const Grid& grid)
+    : grid_(&grid),
+      states_(static_cast<std::size_t>(grid.num_cells()), CellState::kUnexplored),
+      open_(static_cast<std::size_t>(grid.num_subareas())),
+      frontier_(static_cast<std::size_t>(grid.num_subareas()), 0),
+      total_open_(grid.num_cells()) {
+  for (SubareaId s = 0; s < grid.num_subareas(); ++s) open_[s] = grid.SubareaSize(s);
+}
+
+bool DroneMap::Merge(CellIndex c, CellState s) {
+  const CellState old = states_[c];
+  if (old == s || old == CellState::kObstacle) return false;
+  if (s == CellState::kObstacle) {
+    if (old != CellState::kUnexplored) return false;  // contradicts what we saw
+  } else if (s < old) {
+    return false;
+  }
+  const SubareaId sub = grid_->SubareaOf(c);
+  if (old == CellState::kFrontier) --frontier_[sub];
+  if (s == CellState::kFrontier) ++frontier_[sub];
+  if (s == CellState::kVisited || s == CellState::kObstacle) {
+    --open_[sub];
+    --total_open_;
+  }
+  states_[c] = s;
+  return true;
+}
+
+}  // namespace hexswarm

@@ -1,0 +1,165 @@
+#include "hexswarm/core/rnn_coordinator.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace hexswarm {
+
+RnnCoordinator::RnnCoordinator(const Grid& grid, const AgentParams& params,
+                               int num_drones)
+    : grid_(&grid),
+      params_(params),
+      num_drones_(num_drones),
+      approaching_(static_cast<std::size_t>(grid.num_subareas())),
+      reported_open_(static_cast<std::size_t>(grid.num_subareas())),
+      penalty_(static_cast<std::size_t>(grid.num_subareas())),
+      assigned_(static_cast<std::size_t>(num_drones)) {}
+
+void RnnCoordinator::SetTarget(SubareaId s, Step step) {
+  if (s != target_) {
+    target_ = s;
+    since_ = step;
+  }
+  pending_ = kNoSubarea;
+}
+
+void RnnCoordinator::OnExploring(SubareaId subarea, Step step) {
+  SetTarget(subarea, step);
+}
+
+void RnnCoordinator::ComputePenalties(const CoordinationInput& in) {
+  std::fill(approaching_.begin(), approaching_.end(), 0);
+  const int n_sub = grid_->num_subareas();
+  for (SubareaId s = 0; s < n_sub; ++s) reported_open_[s] = in.map->OpenCells(s);
+  for (DroneId d = 0; d < num_drones_; ++d) {
+    if (d == in.self) continue;
+    const Intent* it = in.intents->Get(d);
+    if (it == nullptr) continue;
+    const SubareaId t = it->target_subarea;
+    if (t >= 0 && t < n_sub) {
+      // On our own target, only older claims count (timestamp mechanism).
+      const bool counts =
+          !params_.decision_delay || t != target_ || it->since < since_ ||
+          (it->since == since_ && d < in.self);
+      if (counts) ++approaching_[t];
+      if (it->target_unexplored >= 0) {
+        reported_open_[t] = std::min(reported_open_[t], it->target_unexplored);
+      }
+    }
+    const SubareaId c = it->current_subarea;
+    if (c >= 0 && c < n_sub && it->current_unexplored >= 0) {
+      reported_open_[c] = std::min(reported_open_[c], it->current_unexplored);
+    }
+  }
+  for (SubareaId s = 0; s < n_sub; ++s) {
+    double p = params_.alpha * approaching_[s];
+    if (params_.weighted) {
+      p -= params_.beta * reported_open_[s] / grid_->SubareaSize(s);
+    }
+    penalty_[s] = p;
+  }
+}
+
+CellIndex RnnCoordinator::EndgameCell(const CoordinationInput& in) {
+  std::fill(assigned_.begin(), assigned_.end(), 0);
+  for (CellIndex c = 0; c < grid_->num_cells(); ++c) {
+    if (!in.map->Open(c)) continue;
+    DroneId best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (DroneId d = 0; d < num_drones_; ++d) {
+      if (assigned_[d]) continue;
+      CellIndex pos = in.position;
+      if (d != in.self) {
+        const Intent* it = in.intents->Get(d);
+        if (it == nullptr || it->position < 0 || it->position >= grid_->num_cells()) {
+          continue;
+        }
+        pos = it->position;
+      }
+      const double dist = grid_->Euclidean(pos, c);
+      if (dist < best_d) {
+        best_d = dist;
+        best = d;
+      }
+    }
+    if (best < 0) break;
+    if (best == in.self) return c;
+    assigned_[best] = 1;
+  }
+  return kNoCell;
+}
+
+Decision RnnCoordinator::Decide(const CoordinationInput& in) {
+  ComputePenalties(in);
+  Decision out;
+  out.next = in.position;
+  PathPlanner& planner = *in.planner;
+  const DroneMap& map = *in.map;
+
+  if (params_.endgame_bidding &&
+      map.total_open() <= params_.endgame_factor * num_drones_) {
+    const CellIndex goal = EndgameCell(in);
+    if (goal != kNoCell) {
+      bool reached = false;
+      planner.Bfs(map, in.position, [&](CellIndex c, int) {
+        reached = c == goal;
+        return !reached;
+      });
+      if (reached) {
+        SetTarget(grid_->SubareaOf(goal), in.step);
+        out.next = planner.FirstStepTo(goal);
+        out.target_subarea = target_;
+        out.target_cell = goal;
+        return out;
+      }
+    }
+  }
+
+  const double min_penalty = *std::min_element(penalty_.begin(), penalty_.end());
+  const double inf = std::numeric_limits<double>::infinity();
+  double best = inf;
+  CellIndex best_cell = kNoCell;
+  double best_own = inf;  // best cell of the current target (for the delay)
+  CellIndex best_own_cell = kNoCell;
+  const bool delay = params_.decision_delay && target_ != kNoSubarea &&
+                     map.OpenCells(target_) > 0;
+  planner.Bfs(map, in.position, [&](CellIndex c, int g) {
+    // Every cell still to come costs at least g + its subarea's penalty.
+    if (g + min_penalty >= best &&
+        (!delay || g + penalty_[target_] >= best_own)) {
+      return false;
+    }
+    if (!map.Open(c)) return true;
+    const SubareaId s = grid_->SubareaOf(c);
+    const double cost = g + grid_->Euclidean(in.position, c) + penalty_[s];
+    if (cost < best) {
+      best = cost;
+      best_cell = c;
+    }
+    if (s == target_ && cost < best_own) {
+      best_own = cost;
+      best_own_cell = c;
+    }
+    return true;
+  });
+  if (best_cell == kNoCell) return out;  // nothing left that we can reach
+
+  const SubareaId best_sub = grid_->SubareaOf(best_cell);
+  CellIndex goal = best_cell;
+  if (delay && best_sub != target_ && best_own_cell != kNoCell) {
+    if (pending_ == best_sub) {
+      SetTarget(best_sub, in.step);  // still the best one iteration later
+    } else {
+      pending_ = best_sub;  // decide next iteration; keep going meanwhile
+      goal = best_own_cell;
+    }
+  } else {
+    SetTarget(best_sub, in.step);
+  }
+  out.next = planner.FirstStepTo(goal);
+  out.target_subarea = target_;
+  out.target_cell = goal;
+  return out;
+}
+
+}  // namespace hexswarm

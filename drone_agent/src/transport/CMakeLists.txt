@@ -1,0 +1,49 @@
+# Transports beyond the in-process bus: QoS profiles, the in-process world
+# link, the vendor-free DDS layer, the vendor adapters and the factory.
+
+# The validating loader of qos_profiles/hexswarm_qos.yaml.
+add_library(hexswarm_qos qos_loader.cc)
+add_library(hexswarm::qos ALIAS hexswarm_qos)
+target_link_libraries(hexswarm_qos
+  PUBLIC hexswarm::core
+  PRIVATE yaml-cpp hexswarm::warnings)
+
+add_library(hexswarm_world_link_inprocess in_process_world_link.cc)
+add_library(hexswarm::world_link_inprocess ALIAS hexswarm_world_link_inprocess)
+target_link_libraries(hexswarm_world_link_inprocess
+  PUBLIC hexswarm::core
+  PRIVATE hexswarm::warnings)
+
+# Vendor-free DDS layer: the swarm transport and world links written once over
+# the channels each vendor implements. Internal (used by the adapters only).
+add_library(hexswarm_transport_dds_common
+  dds/dds_swarm_transport.cc
+  dds/dds_world_links.cc
+)
+target_include_directories(hexswarm_transport_dds_common
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
+target_link_libraries(hexswarm_transport_dds_common
+  PUBLIC hexswarm::core hexswarm::qos
+  PRIVATE hexswarm::warnings)
+
+if(HEXSWARM_WITH_FASTDDS)
+  add_subdirectory(fastdds)
+endif()
+if(HEXSWARM_WITH_CYCLONEDDS)
+  add_subdirectory(cyclonedds)
+endif()
+
+# The one generated header with the vendor flags; only the factory reads it.
+configure_file(dds_config.h.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/hexswarm/transport/dds_config.h)
+
+# The factory: picks a vendor by name at run time.
+add_library(hexswarm_transport_dds transport_factory.cc)
+add_library(hexswarm::transport_dds ALIAS hexswarm_transport_dds)
+target_include_directories(hexswarm_transport_dds
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(hexswarm_transport_dds
+  PUBLIC hexswarm::core hexswarm::qos
+  PRIVATE hexswarm::warnings
+    $<$<BOOL:${HEXSWARM_WITH_FASTDDS}>:hexswarm::transport_fastdds>
+    $<$<BOOL:${HEXSWARM_WITH_CYCLONEDDS}>:hexswarm::transport_cyclonedds>)

@@ -1,0 +1,51 @@
+#include "transport/fastdds/fastdds_participant.h"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+#include "transport/fastdds/fastdds_error.h"
+
+namespace hexswarm::fastdds {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+FastDdsParticipant::FastDdsParticipant(std::int32_t domain, const std::string& profiles_file,
+                                       const std::string& profile) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  dds::DomainParticipantQos qos;
+  // Fast DDS keeps loaded profiles process-wide and refuses to load a profile
+  // name twice, so the file is only loaded while the profile is unknown.
+  if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    if (profiles_file.empty()) {
+      ThrowFastDdsError("participant profile '" + profile + "'",
+                        "no Fast DDS profiles file was given (qos_profiles/fastdds_profiles.xml)");
+    }
+    Check(factory->load_XML_profiles_file(profiles_file),
+          "loading profiles file '" + profiles_file + "'");
+    Check(factory->get_participant_qos_from_profile(profile, qos),
+          "participant profile '" + profile + "' in '" + profiles_file + "'");
+  }
+  participant_ = CheckCreated(factory->create_participant(static_cast<dds::DomainId_t>(domain), qos),
+                              "create_participant on domain " + std::to_string(domain));
+}
+
+FastDdsParticipant::~FastDdsParticipant() {
+  // Writers and readers were deleted by their owners; topics are ours.
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+dds::Topic* FastDdsParticipant::GetTopic(const std::string& name, dds::TypeSupport type) {
+  std::lock_guard<std::mutex> lock(mu_);
+  const auto it = topics_.find(name);
+  if (it != topics_.end()) return it->second;
+  Check(type.register_type(participant_), "register_type " + type.get_type_name());
+  auto* topic = CheckCreated(
+      participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT),
+      "create_topic " + name);
+  topics_.emplace(name, topic);
+  return topic;
+}
+
+}  // namespace hexswarm::fastdds

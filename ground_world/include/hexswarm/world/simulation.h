@@ -1,0 +1,59 @@
+// The in-process simulation: a World, its WorldRun, one DroneAgent per drone
+// and the in-process transport, stepped in lockstep on one thread.
+#ifndef HEXSWARM_WORLD_SIMULATION_H_
+#define HEXSWARM_WORLD_SIMULATION_H_
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "hexswarm/core/drone_agent.h"
+#include "hexswarm/core/zones.h"
+#include "hexswarm/transport/in_process_transport.h"
+#include "hexswarm/world/link_failures.h"
+#include "hexswarm/world/run_metrics.h"
+#include "hexswarm/world/world.h"
+#include "hexswarm/world/world_run.h"
+
+namespace hexswarm {
+
+class Simulation {
+ public:
+  // Builds and checks everything; throws ConfigError before anything runs.
+  explicit Simulation(const Scenario& scenario);
+  // A hand-made world and start cells (tests).
+  Simulation(const Scenario& scenario, std::vector<char> obstacles,
+             std::vector<CellIndex> starts);
+
+  // One step of every drone. Returns false once the run is over (coverage
+  // complete or the step limit reached).
+  bool StepOnce();
+  RunMetrics Run();
+  RunMetrics Metrics() const;
+
+  const Grid& grid() const { return grid_; }
+  const World& world() const { return *world_; }
+  const WorldRun& world_run() const { return *run_; }
+  const DroneAgent& agent(DroneId d) const { return agents_[d]; }
+  int max_steps() const { return max_steps_; }
+
+ private:
+  void Init(std::vector<CellIndex> starts);
+
+  Scenario scenario_;
+  Grid grid_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<WorldRun> run_;
+  std::unique_ptr<LinkFailures> links_;
+  ZoneMap zones_;
+  InProcessBus bus_;
+  std::vector<InProcessTransport*> endpoints_;
+  std::vector<DroneAgent> agents_;
+  std::vector<Move> moves_;
+  TrafficStats traffic_;
+  int max_steps_ = 0;
+};
+
+}  // namespace hexswarm
+
+#endif  // HEXSWARM_WORLD_SIMULATION_H_

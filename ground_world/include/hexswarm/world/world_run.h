@@ -1,0 +1,58 @@
+// One run's ground truth over time: where every drone is, how often every
+// cell was visited, and the trajectory hash. The in-process simulator and the
+// DDS world participant both drive a WorldRun, so their metrics agree.
+#ifndef HEXSWARM_WORLD_WORLD_RUN_H_
+#define HEXSWARM_WORLD_WORLD_RUN_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "hexswarm/core/messages.h"
+#include "hexswarm/world/world.h"
+
+namespace hexswarm {
+
+class WorldRun {
+ public:
+  WorldRun(const World& world, std::vector<CellIndex> starts);
+
+  int num_drones() const { return static_cast<int>(positions_.size()); }
+  Step step() const { return step_; }
+  CellIndex position(DroneId d) const { return positions_[d]; }
+  const std::vector<CellIndex>& positions() const { return positions_; }
+  Observation Observe(DroneId d, bool link_up) const;
+
+  // Applies every drone's move of this step at once. A move to a cell that is
+  // not a neighbour, or is an obstacle, is refused (the drone stays) and
+  // counted. Staying is not a visit; arriving is.
+  void ApplyMoves(const std::vector<Move>& moves);
+
+  bool Finished() const { return visited_free_ == world_->free_cells(); }
+  int visited_free() const { return visited_free_; }
+  std::uint64_t total_visits() const { return total_visits_; }
+  const std::vector<std::uint32_t>& visits() const { return visits_; }
+  const std::vector<std::uint32_t>& path_lengths() const { return path_length_; }
+  std::uint64_t refused_moves() const { return refused_moves_; }
+  // First step after which at least 90% of the free cells were visited; -1.
+  Step steps_to_90pct() const { return steps_to_90_; }
+  std::uint64_t trajectory_hash() const { return hash_; }
+
+ private:
+  void Visit(CellIndex c);
+  void HashPositions();
+
+  const World* world_;
+  std::vector<CellIndex> positions_;
+  std::vector<std::uint32_t> visits_;
+  std::vector<std::uint32_t> path_length_;
+  int visited_free_ = 0;
+  std::uint64_t total_visits_ = 0;
+  std::uint64_t refused_moves_ = 0;
+  Step step_ = 0;
+  Step steps_to_90_ = -1;
+  std::uint64_t hash_ = 0xcbf29ce484222325ULL;  // FNV-1a offset basis
+};
+
+}  // namespace hexswarm
+
+#endif  // HEXSWARM_WORLD_WORLD_RUN_H_

@@ -1,0 +1,72 @@
+#include "hexswarm/world/metrics_report.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "hexswarm/world/scenario_loader.h"
+
+namespace hexswarm {
+
+std::string MetricsToJson(const RunMetrics& m) {
+  nlohmann::ordered_json j;
+  j["finished"] = m.finished;
+  j["steps"] = m.steps;
+  j["max_steps"] = m.max_steps;
+  j["free_cells"] = m.free_cells;
+  j["real_obstacle_density"] = m.real_obstacle_density;
+  j["unvisited_cells"] = m.unvisited_cells;
+  j["total_visits"] = m.total_visits;
+  j["redundant_visits"] = m.redundant_visits;
+  j["mean_visits_per_cell"] = m.mean_visits_per_cell;
+  j["max_visits"] = m.max_visits;
+  j["steps_to_90pct"] = m.steps_to_90pct;
+  j["path_length"] = {{"per_drone", m.path_length}, {"total", m.path_length_total}};
+  j["messages"] = {{"short_range", m.traffic.short_range_messages},
+                   {"long_range", m.traffic.long_range_messages}};
+  j["bytes"] = {{"short_range", m.traffic.short_range_bytes},
+                {"long_range", m.traffic.long_range_bytes}};
+  j["dropped_messages"] = m.traffic.dropped_messages;
+  j["link_failures"] = m.link_failures;
+  j["link_down_steps"] = m.link_down_steps;
+  j["refused_moves"] = m.refused_moves;
+  j["trajectory_hash"] = HashToString(m.trajectory_hash);
+  nlohmann::ordered_json params;
+  for (const auto& [key, value] : DescribeScenario(m.scenario)) params[key] = value;
+  j["params"] = params;
+  return j.dump(2);
+}
+
+std::string MetricsSummary(const RunMetrics& m) {
+  const Scenario& s = m.scenario;
+  std::string out = fmt::format(
+      "{} on a {}x{} {} grid (subareas {}x{}), {} drones, {:.1f}% obstacles, seed {}\n",
+      ToString(s.agent.algorithm), s.grid.width, s.grid.height, ToString(s.grid.kind),
+      s.grid.subarea, s.grid.subarea, s.drones, 100.0 * m.real_obstacle_density, s.seed);
+  if (m.finished) {
+    out += fmt::format("full coverage in {} steps (90% after {})\n", m.steps,
+                       m.steps_to_90pct);
+  } else {
+    out += fmt::format("NOT finished: stopped at the step limit {} with {} of {} "
+                       "free cells unvisited\n",
+                       m.steps, m.unvisited_cells, m.free_cells);
+  }
+  out += fmt::format(
+      "{} free cells, {} visits: {} redundant, {:.3f} per cell on average, {} at most\n",
+      m.free_cells, m.total_visits, m.redundant_visits, m.mean_visits_per_cell,
+      m.max_visits);
+  out += fmt::format(
+      "path length {} in total; messages: {} short range ({:.1f} kB), {} long range "
+      "({:.1f} kB)\n",
+      m.path_length_total, m.traffic.short_range_messages,
+      static_cast<double>(m.traffic.short_range_bytes) / 1000.0,
+      m.traffic.long_range_messages,
+      static_cast<double>(m.traffic.long_range_bytes) / 1000.0);
+  if (s.mtbf > 0) {
+    out += fmt::format("link failures: {} (MTBF {} steps), {} drone-steps down\n",
+                       m.link_failures, s.mtbf, m.link_down_steps);
+  }
+  out += fmt::format("trajectory hash {}\n", HashToString(m.trajectory_hash));
+  return out;
+}
+
+}  // namespace hexswarm

@@ -1,0 +1,268 @@
+#include "hexswarm/world/scenario_loader.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "hexswarm/core/errors.h"
+
+namespace hexswarm {
+namespace {
+
+const std::set<std::string>& TopKeys() {
+  static const auto* keys = new std::set<std::string>{
+      "algorithm", "grid",     "width",          "height",      "subarea",
+      "drones",    "obstacles", "radius",        "relay",       "alpha",
+      "beta",      "mtbf",     "mttr",           "seed",        "max_steps",
+      "endgame_factor", "map_sharing", "weighted", "endgame_bidding",
+      "decision_delay", "pso"};
+  return *keys;
+}
+
+const std::set<std::string>& PsoKeys() {
+  static const auto* keys = new std::set<std::string>{
+      "inertia", "cognitive", "social", "max_speed", "cone_degrees"};
+  return *keys;
+}
+
+std::string Show(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  YAML::Emitter out;
+  out << YAML::Flow << n;
+  return out.c_str();
+}
+
+template <typename T>
+T As(const YAML::Node& n, const std::string& key, const std::string& allowed) {
+  if (!n.IsScalar()) throw ConfigError(key, Show(n), allowed);
+  try {
+    return n.as<T>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(key, Show(n), allowed);
+  }
+}
+
+int Int(const YAML::Node& n, const std::string& key, long long lo, long long hi) {
+  const std::string allowed =
+      "an integer from " + std::to_string(lo) + " to " + std::to_string(hi);
+  const auto v = As<long long>(n, key, allowed);
+  if (v < lo || v > hi) throw ConfigError(key, Show(n), allowed);
+  return static_cast<int>(v);
+}
+
+double Real(const YAML::Node& n, const std::string& key, double lo, double hi,
+            bool hi_open, const std::string& allowed) {
+  const auto v = As<double>(n, key, allowed);
+  if (!std::isfinite(v) || v < lo || (hi_open ? v >= hi : v > hi)) {
+    throw ConfigError(key, Show(n), allowed);
+  }
+  return v;
+}
+
+double NonNegative(const YAML::Node& n, const std::string& key) {
+  return Real(n, key, 0.0, std::numeric_limits<double>::max(), false,
+              "a number >= 0");
+}
+
+bool Bool(const YAML::Node& n, const std::string& key) {
+  return As<bool>(n, key, "true or false");
+}
+
+int Subarea(const YAML::Node& n) {
+  const std::string allowed = "a side k from 1 to 1000, written k or kxk";
+  if (!n.IsScalar()) throw ConfigError("subarea", Show(n), allowed);
+  std::string text = n.Scalar();
+  const auto x = text.find_first_of("xX");
+  if (x != std::string::npos) {
+    if (text.substr(0, x) != text.substr(x + 1)) {
+      throw ConfigError("subarea", Show(n), allowed + " (square subareas only)");
+    }
+    text = text.substr(0, x);
+  }
+  return Int(YAML::Node(text), "subarea", 1, 1000);
+}
+
+YAML::Node ParseText(const std::string& text, const std::string& origin) {
+  try {
+    YAML::Node root = YAML::Load(text);
+    if (root.IsNull()) return YAML::Node(YAML::NodeType::Map);
+    if (!root.IsMap()) {
+      throw ConfigError("(scenario)", origin, "a YAML mapping of key: value");
+    }
+    return root;
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError("(scenario)", origin, std::string("valid YAML: ") + e.what());
+  }
+}
+
+void ApplyOverrides(YAML::Node* root, const Overrides& overrides) {
+  for (const auto& [key, text] : overrides) {
+    YAML::Node value;
+    try {
+      value = YAML::Load(text);
+    } catch (const YAML::Exception&) {
+      value = YAML::Node(text);
+    }
+    if (!value.IsScalar()) value = YAML::Node(text);
+    const auto dot = key.find('.');
+    if (dot == std::string::npos) {
+      (*root)[key] = value;
+    } else {
+      (*root)[key.substr(0, dot)][key.substr(dot + 1)] = value;
+    }
+  }
+}
+
+Scenario Build(const YAML::Node& root) {
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (!TopKeys().count(key)) {
+      std::string all;
+      for (const auto& k : TopKeys()) all += (all.empty() ? "" : ", ") + k;
+      throw ConfigError(key, Show(kv.second), "no such key; known keys: " + all);
+    }
+  }
+  Scenario s;
+  if (root["algorithm"]) {
+    s.agent.algorithm = ParseAlgorithm(
+        As<std::string>(root["algorithm"], "algorithm",
+                        "pso, qrnn, qrnn-src, hrnn-src, whrnn-src"));
+  }
+  ApplyAlgorithmDefaults(&s.agent);
+  s.grid.kind = DefaultGrid(s.agent.algorithm);
+  if (const auto n = root["grid"]) {
+    const auto g = As<std::string>(n, "grid", "square or hex");
+    if (g == "square") {
+      s.grid.kind = GridKind::kSquare;
+    } else if (g == "hex") {
+      s.grid.kind = GridKind::kHex;
+    } else {
+      throw ConfigError("grid", Show(n), "square or hex");
+    }
+  }
+  if (const auto n = root["width"]) s.grid.width = Int(n, "width", 1, 4096);
+  if (const auto n = root["height"]) s.grid.height = Int(n, "height", 1, 4096);
+  if (const auto n = root["subarea"]) s.grid.subarea = Subarea(n);
+  if (const auto n = root["drones"]) s.drones = Int(n, "drones", 1, 100000);
+  if (const auto n = root["obstacles"]) {
+    s.obstacles = Real(n, "obstacles", 0.0, 1.0, true, "a fraction in [0, 1)");
+  }
+  if (const auto n = root["radius"]) s.agent.radius = NonNegative(n, "radius");
+  if (const auto n = root["relay"]) s.agent.relay = Bool(n, "relay");
+  if (const auto n = root["alpha"]) s.agent.alpha = NonNegative(n, "alpha");
+  if (const auto n = root["beta"]) s.agent.beta = NonNegative(n, "beta");
+  if (const auto n = root["mtbf"]) s.mtbf = NonNegative(n, "mtbf");
+  if (const auto n = root["mttr"]) {
+    s.mttr = Real(n, "mttr", 1.0, std::numeric_limits<double>::max(), false,
+                  "a number >= 1 (steps)");
+  }
+  if (const auto n = root["seed"]) {
+    s.seed = As<std::uint64_t>(n, "seed", "an integer from 0 to 2^64-1");
+  }
+  if (const auto n = root["max_steps"]) {
+    s.max_steps = Int(n, "max_steps", 0, 1'000'000'000);
+  }
+  if (const auto n = root["endgame_factor"]) {
+    s.agent.endgame_factor = NonNegative(n, "endgame_factor");
+  }
+  if (const auto n = root["map_sharing"]) s.agent.map_sharing = Bool(n, "map_sharing");
+  if (const auto n = root["weighted"]) s.agent.weighted = Bool(n, "weighted");
+  if (const auto n = root["endgame_bidding"]) {
+    s.agent.endgame_bidding = Bool(n, "endgame_bidding");
+  }
+  if (const auto n = root["decision_delay"]) {
+    s.agent.decision_delay = Bool(n, "decision_delay");
+  }
+  if (const auto pso = root["pso"]) {
+    if (!pso.IsMap()) throw ConfigError("pso", Show(pso), "a mapping of PSO constants");
+    for (const auto& kv : pso) {
+      const std::string key = kv.first.as<std::string>();
+      if (!PsoKeys().count(key)) {
+        throw ConfigError("pso." + key, Show(kv.second),
+                          "no such key; known: inertia, cognitive, social, "
+                          "max_speed, cone_degrees");
+      }
+    }
+    auto& p = s.agent.pso;
+    if (const auto n = pso["inertia"]) p.inertia = NonNegative(n, "pso.inertia");
+    if (const auto n = pso["cognitive"]) p.cognitive = NonNegative(n, "pso.cognitive");
+    if (const auto n = pso["social"]) p.social = NonNegative(n, "pso.social");
+    if (const auto n = pso["max_speed"]) {
+      p.max_speed = Real(n, "pso.max_speed", 0.0, 1e9, false, "a number > 0");
+      if (p.max_speed == 0.0) throw ConfigError("pso.max_speed", Show(n), "a number > 0");
+    }
+    if (const auto n = pso["cone_degrees"]) {
+      p.cone_degrees = Real(n, "pso.cone_degrees", 0.0, 180.0, false,
+                            "an angle in (0, 180]");
+      if (p.cone_degrees == 0.0) {
+        throw ConfigError("pso.cone_degrees", Show(n), "an angle in (0, 180]");
+      }
+    }
+  }
+  return s;
+}
+
+std::string Num(double v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+Scenario LoadScenarioFromText(const std::string& yaml_text,
+                              const Overrides& overrides) {
+  YAML::Node root = ParseText(yaml_text, "(text)");
+  ApplyOverrides(&root, overrides);
+  return Build(root);
+}
+
+Scenario LoadScenario(const std::string& yaml_path, const Overrides& overrides) {
+  if (yaml_path.empty()) return LoadScenarioFromText("", overrides);
+  std::ifstream in(yaml_path);
+  if (!in) throw ConfigError("config", "'" + yaml_path + "'", "a readable YAML file");
+  std::stringstream text;
+  text << in.rdbuf();
+  YAML::Node root = ParseText(text.str(), "'" + yaml_path + "'");
+  ApplyOverrides(&root, overrides);
+  return Build(root);
+}
+
+std::vector<std::pair<std::string, std::string>> DescribeScenario(const Scenario& s) {
+  const auto b = [](bool v) { return std::string(v ? "true" : "false"); };
+  const auto& a = s.agent;
+  return {
+      {"algorithm", ToString(a.algorithm)},
+      {"grid", ToString(s.grid.kind)},
+      {"width", std::to_string(s.grid.width)},
+      {"height", std::to_string(s.grid.height)},
+      {"subarea", std::to_string(s.grid.subarea)},
+      {"drones", std::to_string(s.drones)},
+      {"obstacles", Num(s.obstacles)},
+      {"radius", Num(a.radius)},
+      {"relay", b(a.relay)},
+      {"alpha", Num(a.alpha)},
+      {"beta", Num(a.beta)},
+      {"mtbf", Num(s.mtbf)},
+      {"mttr", Num(s.mttr)},
+      {"seed", std::to_string(s.seed)},
+      {"max_steps", std::to_string(s.max_steps)},
+      {"endgame_factor", Num(a.endgame_factor)},
+      {"map_sharing", b(a.map_sharing)},
+      {"weighted", b(a.weighted)},
+      {"endgame_bidding", b(a.endgame_bidding)},
+      {"decision_delay", b(a.decision_delay)},
+      {"pso.inertia", Num(a.pso.inertia)},
+      {"pso.cognitive", Num(a.pso.cognitive)},
+      {"pso.social", Num(a.pso.social)},
+      {"pso.max_speed", Num(a.pso.max_speed)},
+      {"pso.cone_degrees", Num(a.pso.cone_degrees)},
+  };
+}
+
+}  // namespace hexswarm

@@ -1,0 +1,80 @@
+#include "hexswarm/world/simulation.h"
+
+namespace hexswarm {
+
+Simulation::Simulation(const Scenario& scenario)
+    : scenario_(scenario), grid_(scenario.grid), zones_(grid_, scenario.agent.radius) {
+  world_ = std::make_unique<World>(grid_, scenario.obstacles, scenario.seed);
+  Init(world_->PlaceDrones(scenario.drones, scenario.seed));
+}
+
+Simulation::Simulation(const Scenario& scenario, std::vector<char> obstacles,
+                       std::vector<CellIndex> starts)
+    : scenario_(scenario), grid_(scenario.grid), zones_(grid_, scenario.agent.radius) {
+  world_ = std::make_unique<World>(grid_, std::move(obstacles));
+  scenario_.drones = static_cast<int>(starts.size());
+  Init(std::move(starts));
+}
+
+void Simulation::Init(std::vector<CellIndex> starts) {
+  const int n = static_cast<int>(starts.size());
+  max_steps_ = scenario_.max_steps > 0
+                   ? scenario_.max_steps
+                   : DefaultMaxSteps(world_->free_cells(), n);
+  run_ = std::make_unique<WorldRun>(*world_, std::move(starts));
+  links_ = std::make_unique<LinkFailures>(n, scenario_.mtbf, scenario_.mttr,
+                                          scenario_.seed);
+  agents_.reserve(static_cast<std::size_t>(n));
+  for (DroneId d = 0; d < n; ++d) {
+    agents_.emplace_back(grid_, scenario_.agent, d, n, scenario_.seed);
+    endpoints_.push_back(bus_.CreateEndpoint());
+    endpoints_.back()->SetNeighbourhood(zones_.NeighbourhoodOf(run_->position(d)));
+  }
+  moves_.resize(static_cast<std::size_t>(n));
+}
+
+bool Simulation::StepOnce() {
+  if (run_->Finished() || run_->step() >= max_steps_) return false;
+  const std::vector<char>& up = links_->Advance();
+  const int n = run_->num_drones();
+  for (DroneId d = 0; d < n; ++d) {
+    InProcessTransport* ep = endpoints_[d];
+    DroneAgent& agent = agents_[d];
+    for (const MapDelta& m : ep->TakeMapDeltas()) agent.Receive(m);
+    for (const Intent& i : ep->TakeIntents()) agent.Receive(i);
+    const Neighbourhood hood = zones_.NeighbourhoodOf(run_->position(d));
+    ep->SetNeighbourhood(hood);
+    StepOutput out = agent.Act(run_->Observe(d, up[d] != 0));
+    if (out.delta) {
+      ++traffic_.short_range_messages;
+      traffic_.short_range_bytes += WireSize(*out.delta);
+      ep->PublishMapDelta(*out.delta);
+    }
+    if (out.intent) {
+      ++traffic_.long_range_messages;
+      traffic_.long_range_bytes += WireSize(*out.intent);
+      ep->PublishIntent(*out.intent);
+    }
+    moves_[d] = out.move;
+  }
+  run_->ApplyMoves(moves_);
+  bus_.Deliver();
+  return !run_->Finished() && run_->step() < max_steps_;
+}
+
+RunMetrics Simulation::Run() {
+  while (StepOnce()) {
+  }
+  return Metrics();
+}
+
+RunMetrics Simulation::Metrics() const {
+  RunMetrics m = Summarize(scenario_, max_steps_, *world_, *run_);
+  m.traffic = traffic_;
+  for (const DroneAgent& a : agents_) m.traffic.dropped_messages += a.drops().total();
+  m.link_failures = links_->failures();
+  m.link_down_steps = links_->down_steps();
+  return m;
+}
+
+}  // namespace hexswarm
