@@ -28,3 +28,6 @@ add_library(hexswarm::transport_inprocess ALIAS hexswarm_transport_inprocess)
 target_link_libraries(hexswarm_transport_inprocess
   PUBLIC hexswarm::core
   PRIVATE hexswarm::warnings)
+
+# Transports beyond the in-process bus: QoS profiles, DDS adapters, factory.
+add_subdirectory(src/transport)

@@ -1,6 +1,9 @@
 # Transports beyond the in-process bus: QoS profiles, the in-process world
 # link, the vendor-free DDS layer, the vendor adapters and the factory.
 
+# Internal headers are included as "transport/<dir>/<file>.h" from here.
+get_filename_component(HEXSWARM_AGENT_SRC_DIR ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
+
 # The validating loader of qos_profiles/hexswarm_qos.yaml.
 add_library(hexswarm_qos qos_loader.cc)
 add_library(hexswarm::qos ALIAS hexswarm_qos)
@@ -21,7 +24,7 @@ add_library(hexswarm_transport_dds_common
   dds/dds_world_links.cc
 )
 target_include_directories(hexswarm_transport_dds_common
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
+  PUBLIC $<BUILD_INTERFACE:${HEXSWARM_AGENT_SRC_DIR}>)
 target_link_libraries(hexswarm_transport_dds_common
   PUBLIC hexswarm::core hexswarm::qos
   PRIVATE hexswarm::warnings)
@@ -41,7 +44,7 @@ configure_file(dds_config.h.in
 add_library(hexswarm_transport_dds transport_factory.cc)
 add_library(hexswarm::transport_dds ALIAS hexswarm_transport_dds)
 target_include_directories(hexswarm_transport_dds
-  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${HEXSWARM_AGENT_SRC_DIR})
 target_link_libraries(hexswarm_transport_dds
   PUBLIC hexswarm::core hexswarm::qos
   PRIVATE hexswarm::warnings

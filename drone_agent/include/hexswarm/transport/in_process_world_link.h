@@ -21,8 +21,9 @@ class InProcessWorldHub {
   WorldAgentLink* World();
   AgentWorldLink* CreateAgentLink(DroneId drone);
 
+  struct State;  // defined in the .cc only
+
  private:
-  struct State;
   std::unique_ptr<State> state_;
 };
 

@@ -29,7 +29,7 @@ add_library(hexswarm_fastdds_internal STATIC
 set_source_files_properties(${_gen}/hexswarm.cxx ${_gen}/hexswarmPubSubTypes.cxx
   PROPERTIES COMPILE_OPTIONS "-w")
 target_include_directories(hexswarm_fastdds_internal
-  PUBLIC ${_gen} $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../..>)
+  PUBLIC ${_gen} $<BUILD_INTERFACE:${HEXSWARM_AGENT_SRC_DIR}>)
 target_link_libraries(hexswarm_fastdds_internal
   PUBLIC fastrtps fastcdr hexswarm::core hexswarm::qos
   PRIVATE hexswarm::warnings)

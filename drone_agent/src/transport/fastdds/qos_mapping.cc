@@ -11,6 +11,11 @@ namespace {
 namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::Duration_t;
 
+// One instance per drone: the IDL's MAX_DRONES.
+constexpr std::int32_t kMaxInstances = 1024;
+// What a keep_all endpoint holds per drone before a reliable writer blocks.
+constexpr std::int32_t kKeepAllSamplesPerInstance = 1000;
+
 [[noreturn]] void Unknown(const char* key, int value, const char* allowed) {
   throw ConfigError(key, std::to_string(value), allowed);
 }
@@ -68,10 +73,13 @@ void MapCommon(const QosProfile& p, Qos* q) {
   if (p.liveliness_lease_ms > 0) {
     q->liveliness().announcement_period = ToDuration(std::max<std::int64_t>(1, p.liveliness_lease_ms / 3));
   }
-  q->resource_limits().max_instances = dds::LENGTH_UNLIMITED;
-  q->resource_limits().max_samples = dds::LENGTH_UNLIMITED;
-  q->resource_limits().max_samples_per_instance =
-      p.history == HistoryKind::kKeepLast ? p.depth : dds::LENGTH_UNLIMITED;
+  // Fast DDS 2.9's write() fails with LENGTH_UNLIMITED limits, and it needs
+  // max_samples >= max_instances * max_samples_per_instance.
+  const std::int32_t per_instance =
+      p.history == HistoryKind::kKeepLast ? p.depth : kKeepAllSamplesPerInstance;
+  q->resource_limits().max_instances = kMaxInstances;
+  q->resource_limits().max_samples_per_instance = per_instance;
+  q->resource_limits().max_samples = kMaxInstances * per_instance;
   q->endpoint().history_memory_policy =
       eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
 }

@@ -1,7 +1,7 @@
 // Pure mappings of hexswarm::QosProfile onto Fast DDS QoS. Values outside the
 // enums throw ConfigError. Every writer and reader also gets the XCDR1 data
-// representation (what Cyclone DDS 0.10 accepts from Fast DDS 2.9) and an
-// unlimited instance count (one instance per drone).
+// representation (what Cyclone DDS 0.10 accepts from Fast DDS 2.9) and room
+// for 1024 instances (one per drone, the IDL's MAX_DRONES).
 #ifndef HEXSWARM_TRANSPORT_FASTDDS_QOS_MAPPING_H_
 #define HEXSWARM_TRANSPORT_FASTDDS_QOS_MAPPING_H_
 

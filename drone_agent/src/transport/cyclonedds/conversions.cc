@@ -1,0 +1,145 @@
+#include "transport/cyclonedds/conversions.h"
+
+#include <string>
+
+#include "hexswarm/core/errors.h"
+
+namespace hexswarm::cyclonedds {
+namespace {
+
+void CheckBound(std::size_t size, std::uint32_t bound, const char* what) {
+  if (size > bound) {
+    throw TransportError(std::string("cyclonedds: ") + what + " has " + std::to_string(size) +
+                         " entries, more than the IDL bound " + std::to_string(bound));
+  }
+}
+
+hexswarm_msg_SentCount ToWire(const SentCount& in) {
+  return hexswarm_msg_SentCount{in.drone, in.zone, in.deltas, in.intents};
+}
+
+SentCount FromWire(const hexswarm_msg_SentCount& in) {
+  return SentCount{in.drone, in.zone, in.deltas, in.intents};
+}
+
+// Points a Cyclone sequence at a vector's storage, without giving it away.
+template <typename Seq, typename T>
+void Borrow(std::vector<T>& items, Seq* seq) {
+  seq->_maximum = static_cast<std::uint32_t>(items.size());
+  seq->_length = static_cast<std::uint32_t>(items.size());
+  seq->_buffer = items.empty() ? nullptr : items.data();
+  seq->_release = false;
+}
+
+}  // namespace
+
+void ToWire(const MapDelta& in, hexswarm_msg_MapDelta* out, WireStorage* storage) {
+  CheckBound(in.cells.size(), hexswarm_msg_MAX_CELLS_PER_DELTA, "map delta");
+  out->sender = in.sender;
+  out->sequence_number = in.sequence;
+  out->step = in.step;
+  out->sender_cell = in.sender_cell;
+  out->resync_since = in.resync_since;
+  storage->cells.resize(in.cells.size());
+  for (std::size_t i = 0; i < in.cells.size(); ++i) {
+    storage->cells[i].cell = in.cells[i].cell;
+    storage->cells[i].state = static_cast<std::uint8_t>(in.cells[i].state);
+  }
+  Borrow(storage->cells, &out->cells);
+}
+
+MapDelta FromWire(const hexswarm_msg_MapDelta& in) {
+  MapDelta out;
+  out.sender = in.sender;
+  out.sequence = in.sequence_number;
+  out.step = in.step;
+  out.sender_cell = in.sender_cell;
+  out.resync_since = in.resync_since;
+  out.cells.reserve(in.cells._length);
+  for (std::uint32_t i = 0; i < in.cells._length; ++i) {
+    out.cells.push_back(
+        CellUpdate{in.cells._buffer[i].cell, static_cast<CellState>(in.cells._buffer[i].state)});
+  }
+  return out;
+}
+
+void ToWire(const Intent& in, hexswarm_msg_Intent* out, WireStorage* /*storage*/) {
+  out->sender = in.sender;
+  out->sequence_number = in.sequence;
+  out->step = in.step;
+  out->position = in.position;
+  out->target_subarea = in.target_subarea;
+  out->target_cell = in.target_cell;
+  out->since = in.since;
+  out->target_unexplored = in.target_unexplored;
+  out->current_subarea = in.current_subarea;
+  out->current_unexplored = in.current_unexplored;
+}
+
+Intent FromWire(const hexswarm_msg_Intent& in) {
+  Intent out;
+  out.sender = in.sender;
+  out.sequence = in.sequence_number;
+  out.step = in.step;
+  out.position = in.position;
+  out.target_subarea = in.target_subarea;
+  out.target_cell = in.target_cell;
+  out.since = in.since;
+  out.target_unexplored = in.target_unexplored;
+  out.current_subarea = in.current_subarea;
+  out.current_unexplored = in.current_unexplored;
+  return out;
+}
+
+void ToWire(const Tick& in, hexswarm_msg_Tick* out, WireStorage* storage) {
+  CheckBound(in.sent.size(), hexswarm_msg_MAX_DRONES, "tick");
+  out->run_id = in.run_id;
+  out->step = in.step;
+  storage->sent.clear();
+  for (const auto& s : in.sent) storage->sent.push_back(ToWire(s));
+  Borrow(storage->sent, &out->sent);
+}
+
+Tick FromWire(const hexswarm_msg_Tick& in) {
+  Tick out;
+  out.run_id = in.run_id;
+  out.step = in.step;
+  out.sent.reserve(in.sent._length);
+  for (std::uint32_t i = 0; i < in.sent._length; ++i) out.sent.push_back(FromWire(in.sent._buffer[i]));
+  return out;
+}
+
+void ToWire(const Observation& in, hexswarm_msg_Observation* out, WireStorage* /*storage*/) {
+  out->drone = in.drone;
+  out->step = in.step;
+  out->position = in.position;
+  out->obstacle_mask = in.obstacle_mask;
+  out->link_up = in.link_up;
+}
+
+Observation FromWire(const hexswarm_msg_Observation& in) {
+  return Observation{in.drone, in.step, in.position, in.obstacle_mask, in.link_up};
+}
+
+void ToWire(const MoveReport& in, hexswarm_msg_Move* out, WireStorage* /*storage*/) {
+  out->drone = in.move.drone;
+  out->step = in.move.step;
+  out->target = in.move.target;
+  out->sent = ToWire(in.sent);
+}
+
+MoveReport FromWire(const hexswarm_msg_Move& in) {
+  return MoveReport{Move{in.drone, in.step, in.target}, FromWire(in.sent)};
+}
+
+void ToWire(const Heartbeat& in, hexswarm_msg_Heartbeat* out, WireStorage* /*storage*/) {
+  out->drone = in.drone;
+  out->step = in.step;
+  out->state = static_cast<std::uint8_t>(in.state);
+}
+
+Heartbeat FromWire(const hexswarm_msg_Heartbeat& in) {
+  return Heartbeat{in.drone, in.step, static_cast<AgentState>(in.state)};
+}
+
+}  // namespace hexswarm::cyclonedds

@@ -1,0 +1,57 @@
+#include "transport/cyclonedds/cyclonedds_participant.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "hexswarm/core/errors.h"
+#include "transport/cyclonedds/cyclonedds_error.h"
+
+namespace hexswarm::cyclonedds {
+namespace {
+
+std::string ReadConfig(const std::string& path) {
+  if (path.empty()) {
+    throw TransportError(
+        "cyclonedds: no Cyclone DDS config file was given (qos_profiles/cyclonedds.xml)");
+  }
+  std::ifstream in(path);
+  if (!in) throw TransportError("cyclonedds: cannot read config file '" + path + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+CycloneDdsParticipant::CycloneDdsParticipant(std::int32_t domain,
+                                             const std::string& config_file) {
+  const std::string config = ReadConfig(config_file);
+  const auto id = static_cast<dds_domainid_t>(domain);
+  const dds_entity_t created = dds_create_domain(id, config.c_str());
+  if (created < 0 && created != DDS_RETCODE_PRECONDITION_NOT_MET) {  // not "already exists"
+    ThrowCycloneDdsError("create_domain " + std::to_string(domain) + " from '" + config_file + "'",
+                         created);
+  }
+  participant_ = Check(dds_create_participant(id, nullptr, nullptr),
+                       "create_participant on domain " + std::to_string(domain));
+}
+
+CycloneDdsParticipant::~CycloneDdsParticipant() {
+  const dds_entity_t domain = dds_get_parent(participant_);
+  dds_delete(participant_);  // and everything in it
+  if (domain > 0 && dds_get_children(domain, nullptr, 0) == 0) dds_delete(domain);
+}
+
+dds_entity_t CycloneDdsParticipant::GetTopic(const std::string& name,
+                                             const dds_topic_descriptor_t* descriptor) {
+  std::lock_guard<std::mutex> lock(mu_);
+  const auto it = topics_.find(name);
+  if (it != topics_.end()) return it->second;
+  const dds_entity_t topic = Check(dds_create_topic(participant_, descriptor, name.c_str(),
+                                                    nullptr, nullptr),
+                                   "create_topic " + name);
+  topics_.emplace(name, topic);
+  return topic;
+}
+
+}  // namespace hexswarm::cyclonedds

@@ -1,0 +1,39 @@
+// One Cyclone DDS participant (RAII) on a domain configured from the Cyclone
+// XML file (transports and discovery), with its topics.
+//
+// The first participant of a domain id in a process creates the domain with
+// the file's configuration (dds_create_domain); later ones join it. The last
+// participant to leave deletes the domain. Creating and deleting participants
+// of one domain id from several threads at once is not supported.
+#ifndef HEXSWARM_TRANSPORT_CYCLONEDDS_CYCLONEDDS_PARTICIPANT_H_
+#define HEXSWARM_TRANSPORT_CYCLONEDDS_CYCLONEDDS_PARTICIPANT_H_
+
+#include <map>
+#include <mutex>
+#include <string>
+
+#include <dds/dds.h>
+
+namespace hexswarm::cyclonedds {
+
+class CycloneDdsParticipant {
+ public:
+  // Throws TransportError if the file cannot be read or an entity fails.
+  CycloneDdsParticipant(std::int32_t domain, const std::string& config_file);
+  ~CycloneDdsParticipant();
+  CycloneDdsParticipant(const CycloneDdsParticipant&) = delete;
+  CycloneDdsParticipant& operator=(const CycloneDdsParticipant&) = delete;
+
+  dds_entity_t get() const { return participant_; }
+  // The topic `name` of `descriptor`, created once.
+  dds_entity_t GetTopic(const std::string& name, const dds_topic_descriptor_t* descriptor);
+
+ private:
+  dds_entity_t participant_ = 0;
+  std::mutex mu_;
+  std::map<std::string, dds_entity_t> topics_;
+};
+
+}  // namespace hexswarm::cyclonedds
+
+#endif  // HEXSWARM_TRANSPORT_CYCLONEDDS_CYCLONEDDS_PARTICIPANT_H_

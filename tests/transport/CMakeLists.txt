@@ -1,0 +1,60 @@
+# Transport tests. Labels: `unit` (no network), `dds` (uses DDS).
+
+add_library(hexswarm_transport_test_support STATIC test_support.cc)
+target_compile_definitions(hexswarm_transport_test_support
+  PUBLIC HEXSWARM_TEST_QOS_DIR="${HEXSWARM_QOS_DIR}")
+target_include_directories(hexswarm_transport_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hexswarm_transport_test_support
+  PUBLIC hexswarm::core hexswarm::qos
+  PRIVATE hexswarm::warnings)
+
+function(hexswarm_transport_test name label)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE ${ARGN} hexswarm_transport_test_support
+    GTest::gtest_main hexswarm::warnings)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT 300)
+endfunction()
+
+hexswarm_transport_test(qos_loader_test unit hexswarm::qos)
+hexswarm_transport_test(transport_factory_test unit hexswarm::transport_dds)
+hexswarm_transport_test(in_process_world_link_test unit hexswarm::world_link_inprocess)
+
+if(HEXSWARM_WITH_FASTDDS)
+  hexswarm_transport_test(fastdds_conversions_test unit hexswarm_fastdds_internal)
+  hexswarm_transport_test(fastdds_qos_mapping_test unit hexswarm_fastdds_internal)
+endif()
+if(HEXSWARM_WITH_CYCLONEDDS)
+  hexswarm_transport_test(cyclonedds_conversions_test unit hexswarm_cyclonedds_internal)
+  hexswarm_transport_test(cyclonedds_qos_mapping_test unit hexswarm_cyclonedds_internal)
+endif()
+
+# One conformance binary, registered once per transport so that the in-process
+# run stays a `unit` test and each vendor's run is a `dds` test.
+add_executable(transport_conformance_test transport_conformance_test.cc)
+target_link_libraries(transport_conformance_test PRIVATE
+  hexswarm::transport_inprocess hexswarm::transport_dds hexswarm_transport_test_support
+  GTest::gtest_main hexswarm::warnings)
+set(_transports inprocess)
+if(HEXSWARM_WITH_FASTDDS)
+  list(APPEND _transports fastdds)
+endif()
+if(HEXSWARM_WITH_CYCLONEDDS)
+  list(APPEND _transports cyclonedds)
+endif()
+foreach(_t IN LISTS _transports)
+  add_test(NAME transport_conformance_${_t}
+    COMMAND transport_conformance_test --gtest_filter=*/TransportConformance.*/${_t})
+  if(_t STREQUAL "inprocess")
+    set_tests_properties(transport_conformance_${_t} PROPERTIES LABELS unit)
+  else()
+    set_tests_properties(transport_conformance_${_t} PROPERTIES LABELS dds TIMEOUT 600)
+  endif()
+endforeach()
+
+hexswarm_transport_test(world_link_test dds
+  hexswarm::world_link_inprocess hexswarm::transport_dds)
+
+if(HEXSWARM_WITH_FASTDDS AND HEXSWARM_WITH_CYCLONEDDS)
+  hexswarm_transport_test(cross_vendor_test dds hexswarm::transport_dds)
+endif()
