@@ -3,14 +3,20 @@
 namespace hexswarm {
 
 Simulation::Simulation(const Scenario& scenario)
-    : scenario_(scenario), grid_(scenario.grid), zones_(grid_, scenario.agent.radius) {
+    : scenario_(scenario),
+      grid_(scenario.grid),
+      zones_(grid_, scenario.agent.radius),
+      planner_(grid_) {
   world_ = std::make_unique<World>(grid_, scenario.obstacles, scenario.seed);
   Init(world_->PlaceDrones(scenario.drones, scenario.seed));
 }
 
 Simulation::Simulation(const Scenario& scenario, std::vector<char> obstacles,
                        std::vector<CellIndex> starts)
-    : scenario_(scenario), grid_(scenario.grid), zones_(grid_, scenario.agent.radius) {
+    : scenario_(scenario),
+      grid_(scenario.grid),
+      zones_(grid_, scenario.agent.radius),
+      planner_(grid_) {
   world_ = std::make_unique<World>(grid_, std::move(obstacles));
   scenario_.drones = static_cast<int>(starts.size());
   Init(std::move(starts));
@@ -26,9 +32,10 @@ void Simulation::Init(std::vector<CellIndex> starts) {
                                           scenario_.seed);
   agents_.reserve(static_cast<std::size_t>(n));
   for (DroneId d = 0; d < n; ++d) {
-    agents_.emplace_back(grid_, scenario_.agent, d, n, scenario_.seed);
+    agents_.emplace_back(grid_, scenario_.agent, d, n, scenario_.seed, &planner_);
     endpoints_.push_back(bus_.CreateEndpoint());
     endpoints_.back()->SetNeighbourhood(zones_.NeighbourhoodOf(run_->position(d)));
+    zone_.push_back(zones_.ZoneOf(run_->position(d)));
   }
   moves_.resize(static_cast<std::size_t>(n));
 }
@@ -39,12 +46,17 @@ bool Simulation::StepOnce() {
   const int n = run_->num_drones();
   for (DroneId d = 0; d < n; ++d) {
     InProcessTransport* ep = endpoints_[d];
-    DroneAgent& agent = agents_[d];
-    for (const MapDelta& m : ep->TakeMapDeltas()) agent.Receive(m);
-    for (const Intent& i : ep->TakeIntents()) agent.Receive(i);
-    const Neighbourhood hood = zones_.NeighbourhoodOf(run_->position(d));
-    ep->SetNeighbourhood(hood);
-    StepOutput out = agent.Act(run_->Observe(d, up[d] != 0));
+    const auto deltas = ep->TakeSharedMapDeltas();
+    const auto intents = ep->TakeSharedIntents();
+    inbox_.clear();
+    for (const auto& m : deltas) inbox_.deltas.push_back(m.get());
+    for (const auto& i : intents) inbox_.intents.push_back(i.get());
+    const std::int32_t zone = zones_.ZoneOf(run_->position(d));
+    if (zone != zone_[d]) {
+      ep->SetNeighbourhood(zones_.NeighbourhoodOf(run_->position(d)));
+      zone_[d] = zone;
+    }
+    StepOutput out = agents_[d].Act(run_->Observe(d, up[d] != 0), inbox_);
     if (out.delta) {
       ++traffic_.short_range_messages;
       traffic_.short_range_bytes += WireSize(*out.delta);

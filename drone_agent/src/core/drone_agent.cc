@@ -26,52 +26,53 @@ std::unique_ptr<Coordinator> MakeCoordinator(const Grid& grid,
 }  // namespace
 
 DroneAgent::DroneAgent(const Grid& grid, const AgentParams& params, DroneId id,
-                       int num_drones, std::uint64_t seed)
+                       int num_drones, std::uint64_t seed, PathPlanner* scratch)
     : grid_(&grid),
       params_(params),
       id_(id),
       num_drones_(num_drones),
       map_(grid),
-      planner_(grid),
-      intents_(num_drones),
+      own_planner_(scratch ? nullptr : std::make_unique<PathPlanner>(grid)),
+      planner_(scratch ? scratch : own_planner_.get()),
+      intents_(num_drones, grid.num_subareas()),
       coordinator_(MakeCoordinator(grid, params, id, num_drones, seed)),
       last_delta_seq_(static_cast<std::size_t>(num_drones), -1),
       last_intent_seq_(static_cast<std::size_t>(num_drones), -1) {}
 
-void DroneAgent::Receive(const MapDelta& delta) {
+bool DroneAgent::Valid(const MapDelta& delta) {
   const int n = grid_->num_cells();
-  if (delta.sender < 0 || delta.sender >= num_drones_ || delta.sender == id_) {
+  if (delta.sender < 0 || delta.sender >= num_drones_) {
     ++drops_.bad_sender;
-    return;
+    return false;
   }
   if (delta.cells.size() > static_cast<std::size_t>(n)) {
     ++drops_.oversize;
-    return;
+    return false;
   }
   if (delta.sender_cell < 0 || delta.sender_cell >= n) {
     ++drops_.bad_cell;
-    return;
+    return false;
   }
   for (const CellUpdate& u : delta.cells) {
     if (u.cell < 0 || u.cell >= n || u.state > CellState::kObstacle) {
       ++drops_.bad_cell;
-      return;
+      return false;
     }
   }
   std::int64_t& last = last_delta_seq_[delta.sender];
   if (static_cast<std::int64_t>(delta.sequence) <= last) {
     ++drops_.stale;
-    return;
+    return false;
   }
   last = delta.sequence;
-  delta_inbox_.push_back(delta);
+  return true;
 }
 
-void DroneAgent::Receive(const Intent& intent) {
+bool DroneAgent::Valid(const Intent& intent) {
   const int n = grid_->num_cells();
-  if (intent.sender < 0 || intent.sender >= num_drones_ || intent.sender == id_) {
+  if (intent.sender < 0 || intent.sender >= num_drones_) {
     ++drops_.bad_sender;
-    return;
+    return false;
   }
   const auto bad_sub = [&](SubareaId s) {
     return s != kNoSubarea && (s < 0 || s >= grid_->num_subareas());
@@ -82,38 +83,49 @@ void DroneAgent::Receive(const Intent& intent) {
       bad_sub(intent.target_subarea) || bad_sub(intent.current_subarea) ||
       intent.target_unexplored > n || intent.current_unexplored > n) {
     ++drops_.bad_cell;
-    return;
+    return false;
   }
   std::int64_t& last = last_intent_seq_[intent.sender];
   if (static_cast<std::int64_t>(intent.sequence) <= last) {
     ++drops_.stale;
-    return;
+    return false;
   }
   last = intent.sequence;
-  intent_inbox_.push_back(intent);
+  return true;
 }
 
 void DroneAgent::Learn(CellIndex c, CellState s, bool own) {
   if (map_.Merge(c, s)) log_.push_back({step_, c, s, own});
 }
 
-void DroneAgent::ProcessInbox() {
+void DroneAgent::ProcessInbox(const Inbox& inbox) {
   // Apply in a fixed order whatever order the transport delivered them in.
-  std::sort(delta_inbox_.begin(), delta_inbox_.end(),
-            [](const MapDelta& a, const MapDelta& b) {
-              return std::tie(a.sender, a.sequence) < std::tie(b.sender, b.sequence);
+  sorted_deltas_.clear();
+  for (const MapDelta* d : inbox.deltas) {
+    if (d->sender == id_) continue;  // our own, echoed back
+    // Cheap filter first: only what was sent within the radius counts.
+    if (d->sender_cell >= 0 && d->sender_cell < grid_->num_cells() &&
+        grid_->Euclidean(d->sender_cell, position_) > params_.radius) {
+      continue;
+    }
+    sorted_deltas_.push_back(d);
+  }
+  std::sort(sorted_deltas_.begin(), sorted_deltas_.end(),
+            [](const MapDelta* a, const MapDelta* b) {
+              return std::tie(a->sender, a->sequence) < std::tie(b->sender, b->sequence);
             });
-  for (const MapDelta& d : delta_inbox_) {
-    if (grid_->Euclidean(d.sender_cell, position_) > params_.radius) continue;
-    for (const CellUpdate& u : d.cells) Learn(u.cell, u.state, false);
-    if (d.resync_since >= 0) {
-      resync_asked_ = resync_asked_ < 0 ? d.resync_since
-                                        : std::min(resync_asked_, d.resync_since);
+  for (const MapDelta* d : sorted_deltas_) {
+    if (!Valid(*d)) continue;
+    for (const CellUpdate& u : d->cells) Learn(u.cell, u.state, false);
+    if (d->resync_since >= 0) {
+      resync_asked_ = resync_asked_ < 0 ? d->resync_since
+                                        : std::min(resync_asked_, d->resync_since);
     }
   }
-  for (const Intent& i : intent_inbox_) intents_.Update(i);
-  delta_inbox_.clear();
-  intent_inbox_.clear();
+  // Intents need no order: the table keeps the newest per sender.
+  for (const Intent* i : inbox.intents) {
+    if (i->sender != id_ && Valid(*i)) intents_.Update(*i);
+  }
 }
 
 void DroneAgent::Sense(const Observation& obs) {
@@ -170,7 +182,7 @@ bool DroneAgent::ExploreStep(Decision* out) {
       if (map_.At(c) == CellState::kFrontier) goals_.push_back(c);
     }
     path_pos_ = 0;
-    if (!planner_.AStar(map_, position_, goals_, &path_) || path_.empty()) {
+    if (!planner_->AStar(map_, position_, goals_, &path_) || path_.empty()) {
       path_.clear();
       explore_subarea_ = kNoSubarea;
       return false;
@@ -233,19 +245,17 @@ Intent DroneAgent::ComposeIntent(const Decision& d) const {
   return intent;
 }
 
-StepOutput DroneAgent::Act(const Observation& obs) {
+StepOutput DroneAgent::Act(const Observation& obs, const Inbox& inbox) {
   step_ = obs.step;
   position_ = obs.position;
   bool recovered = false;
   if (!obs.link_up) {
-    delta_inbox_.clear();
-    intent_inbox_.clear();
-    if (link_up_) down_since_ = step_;
+    if (link_up_) down_since_ = step_;  // what arrives now is lost
     link_up_ = false;
   } else {
     recovered = !link_up_;
     link_up_ = true;
-    ProcessInbox();
+    ProcessInbox(inbox);
   }
   Sense(obs);
 
@@ -255,7 +265,7 @@ StepOutput DroneAgent::Act(const Observation& obs) {
     state_ = DroneState::kExploring;
   } else {
     path_.clear();
-    const CoordinationInput in{&map_, &intents_, &planner_, id_, position_, step_};
+    const CoordinationInput in{&map_, &intents_, planner_, id_, position_, step_};
     decision = coordinator_->Decide(in);
     state_ = decision.next == position_ ? DroneState::kIdle : DroneState::kMoving;
   }

@@ -11,14 +11,10 @@ DroneMap::DroneMap(const Grid& grid)
   for (SubareaId s = 0; s < grid.num_subareas(); ++s) open_[s] = grid.SubareaSize(s);
 }
 
-bool DroneMap::Merge(CellIndex c, CellState s) {
-  const CellState old = states_[c];
-  if (old == s || old == CellState::kObstacle) return false;
-  if (s == CellState::kObstacle) {
-    if (old != CellState::kUnexplored) return false;  // contradicts what we saw
-  } else if (s < old) {
-    return false;
-  }
+bool DroneMap::Apply(CellIndex c, CellState old, CellState s) {
+  // An obstacle is only news about a cell never sensed; anything else
+  // contradicts what we saw.
+  if (s == CellState::kObstacle && old != CellState::kUnexplored) return false;
   const SubareaId sub = grid_->SubareaOf(c);
   if (old == CellState::kFrontier) --frontier_[sub];
   if (s == CellState::kFrontier) ++frontier_[sub];

@@ -2,11 +2,19 @@
 
 namespace hexswarm {
 
-IntentTable::IntentTable(int num_drones)
+IntentTable::IntentTable(int num_drones, int num_subareas)
     : intents_(static_cast<std::size_t>(num_drones)),
-      known_(static_cast<std::size_t>(num_drones), 0) {}
+      known_(static_cast<std::size_t>(num_drones), 0),
+      reported_open_(static_cast<std::size_t>(num_subareas), -1) {}
 
 void IntentTable::Update(const Intent& intent) {
+  const auto report = [this](SubareaId s, int open) {
+    if (s < 0 || s >= static_cast<int>(reported_open_.size()) || open < 0) return;
+    int& r = reported_open_[s];
+    if (r < 0 || open < r) r = open;
+  };
+  report(intent.target_subarea, intent.target_unexplored);
+  report(intent.current_subarea, intent.current_unexplored);
   const DroneId d = intent.sender;
   if (known_[d] && intents_[d].sequence >= intent.sequence) return;
   intents_[d] = intent;

@@ -60,11 +60,21 @@ Decision PsoCoordinator::Decide(const CoordinationInput& in) {
   const DroneMap& map = *in.map;
   PathPlanner& planner = *in.planner;
 
-  // Personal best: the nearest reachable open cell.
+  // One BFS: the personal best is the nearest reachable open cell; the open
+  // cells up to 2 v_max steps farther are the ones the velocity can pick.
   CellIndex personal = kNoCell;
-  planner.Bfs(map, in.position, [&](CellIndex c, int) {
-    if (map.Open(c)) personal = c;
-    return personal == kNoCell;
+  int horizon = 0;
+  candidates_.clear();
+  planner.Bfs(map, in.position, [&](CellIndex c, int g) {
+    if (personal != kNoCell && g > horizon) return false;
+    if (map.Open(c)) {
+      if (personal == kNoCell) {
+        personal = c;
+        horizon = g + static_cast<int>(std::ceil(2 * pso_.max_speed));
+      }
+      candidates_.push_back(c);
+    }
+    return true;
   });
   if (personal == kNoCell) return out;
   const CellIndex global = GlobalBest(in, personal);
@@ -79,19 +89,16 @@ Decision PsoCoordinator::Decide(const CoordinationInput& in) {
   if (speed > pso_.max_speed) velocity_ *= pso_.max_speed / speed;
   const Eigen::Vector2d aim = x + velocity_;
 
-  // Go towards the reachable open cell nearest to where the velocity points.
+  // Go towards the candidate nearest to where the velocity points.
   CellIndex goal = kNoCell;
   double goal_d = std::numeric_limits<double>::infinity();
-  planner.Bfs(map, in.position, [&](CellIndex c, int) {
-    if (map.Open(c)) {
-      const double d = (grid_->Centre(c) - aim).norm();
-      if (d < goal_d) {
-        goal_d = d;
-        goal = c;
-      }
+  for (CellIndex c : candidates_) {
+    const double d = (grid_->Centre(c) - aim).norm();
+    if (d < goal_d) {
+      goal_d = d;
+      goal = c;
     }
-    return true;
-  });
+  }
   const SubareaId s = grid_->SubareaOf(goal);
   if (s != target_) {
     target_ = s;

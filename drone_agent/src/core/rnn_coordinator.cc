@@ -30,7 +30,11 @@ void RnnCoordinator::OnExploring(SubareaId subarea, Step step) {
 void RnnCoordinator::ComputePenalties(const CoordinationInput& in) {
   std::fill(approaching_.begin(), approaching_.end(), 0);
   const int n_sub = grid_->num_subareas();
-  for (SubareaId s = 0; s < n_sub; ++s) reported_open_[s] = in.map->OpenCells(s);
+  for (SubareaId s = 0; s < n_sub; ++s) {
+    const int own = in.map->OpenCells(s);
+    const int reported = in.intents->ReportedOpen(s);
+    reported_open_[s] = reported >= 0 ? std::min(own, reported) : own;
+  }
   for (DroneId d = 0; d < num_drones_; ++d) {
     if (d == in.self) continue;
     const Intent* it = in.intents->Get(d);
@@ -42,13 +46,6 @@ void RnnCoordinator::ComputePenalties(const CoordinationInput& in) {
           !params_.decision_delay || t != target_ || it->since < since_ ||
           (it->since == since_ && d < in.self);
       if (counts) ++approaching_[t];
-      if (it->target_unexplored >= 0) {
-        reported_open_[t] = std::min(reported_open_[t], it->target_unexplored);
-      }
-    }
-    const SubareaId c = it->current_subarea;
-    if (c >= 0 && c < n_sub && it->current_unexplored >= 0) {
-      reported_open_[c] = std::min(reported_open_[c], it->current_unexplored);
     }
   }
   for (SubareaId s = 0; s < n_sub; ++s) {

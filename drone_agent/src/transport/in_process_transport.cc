@@ -14,10 +14,26 @@ void InProcessTransport::PublishIntent(const Intent& intent) {
 }
 
 std::vector<MapDelta> InProcessTransport::TakeMapDeltas() {
-  return std::exchange(deltas_in_, {});
+  std::vector<MapDelta> out;
+  out.reserve(deltas_in_.size());
+  for (const auto& m : deltas_in_) out.push_back(*m);
+  deltas_in_.clear();
+  return out;
 }
 
 std::vector<Intent> InProcessTransport::TakeIntents() {
+  std::vector<Intent> out;
+  out.reserve(intents_in_.size());
+  for (const auto& m : intents_in_) out.push_back(*m);
+  intents_in_.clear();
+  return out;
+}
+
+std::vector<std::shared_ptr<const MapDelta>> InProcessTransport::TakeSharedMapDeltas() {
+  return std::exchange(deltas_in_, {});
+}
+
+std::vector<std::shared_ptr<const Intent>> InProcessTransport::TakeSharedIntents() {
   return std::exchange(intents_in_, {});
 }
 
@@ -34,18 +50,23 @@ InProcessTransport* InProcessBus::CreateEndpoint() {
 }
 
 void InProcessBus::Deliver() {
-  for (const auto& p : deltas_) {
+  for (auto& p : deltas_) {
+    auto shared = std::make_shared<const MapDelta>(std::move(p.delta));
     for (auto& ep : endpoints_) {
       if (ep->endpoint_ == p.from) continue;
       const auto& zones = ep->hood_.listen_zones;
       if (std::binary_search(zones.begin(), zones.end(), p.zone)) {
-        ep->deltas_in_.push_back(p.delta);
+        ep->deltas_in_.push_back(shared);
       }
     }
   }
-  for (const auto& [from, intent] : intents_) {
-    for (auto& ep : endpoints_) {
-      if (ep->endpoint_ != from) ep->intents_in_.push_back(intent);
+  shared_intents_.clear();
+  for (auto& entry : intents_) {
+    shared_intents_.push_back(std::make_shared<const Intent>(entry.second));
+  }
+  for (auto& ep : endpoints_) {
+    for (std::size_t i = 0; i < intents_.size(); ++i) {
+      if (intents_[i].first != ep->endpoint_) ep->intents_in_.push_back(shared_intents_[i]);
     }
   }
   deltas_.clear();

@@ -30,7 +30,7 @@ struct PsoParams {
 struct AgentParams {
   Algorithm algorithm = Algorithm::kWhrnnSrc;
   double radius = 10.0;   // short range, Euclidean between cell centres
-  bool relay = false;     // multi-hop: re-send what was learned from others
+  bool relay = true;      // multi-hop: re-send what was learned from others
   double alpha = 4.0;     // weight of S, drones approaching a subarea
   double beta = 10.0;     // weight of W / size, unexplored share (whrnn-src)
   // The following follow the algorithm unless set explicitly (see

@@ -4,7 +4,7 @@
 //
 // A step, for a drone, is:
 //   1. take the messages of the previous step (dropped while the link is down;
-//      map deltas from farther than the radius are ignored);
+//      map deltas sent from farther than the radius are ignored);
 //   2. mark its cell visited and sense its neighbours: an obstacle is recorded
 //      wherever it is seen, a free neighbour becomes a frontier if it lies in
 //      the drone's current subarea (Algorithm 1, line 3);
@@ -45,6 +45,16 @@ struct RxDrops {
   std::uint64_t total() const { return bad_cell + bad_sender + stale + oversize; }
 };
 
+// What arrived for one drone; pointers stay valid during Act.
+struct Inbox {
+  std::vector<const MapDelta*> deltas;
+  std::vector<const Intent*> intents;
+  void clear() {
+    deltas.clear();
+    intents.clear();
+  }
+};
+
 struct StepOutput {
   Move move;
   std::optional<MapDelta> delta;
@@ -53,17 +63,18 @@ struct StepOutput {
 
 class DroneAgent {
  public:
+  // `scratch`: a planner to borrow (agents stepped on one thread may share
+  // one; it keeps nothing between calls); nullptr: the agent owns one.
   DroneAgent(const Grid& grid, const AgentParams& params, DroneId id,
-             int num_drones, std::uint64_t seed);
+             int num_drones, std::uint64_t seed, PathPlanner* scratch = nullptr);
   DroneAgent(const DroneAgent&) = delete;
   DroneAgent& operator=(const DroneAgent&) = delete;
   DroneAgent(DroneAgent&&) = default;
 
-  // Buffer what arrived; checked now, applied at the next Act.
-  void Receive(const MapDelta& delta);
-  void Receive(const Intent& intent);
-
-  StepOutput Act(const Observation& obs);
+  // One step: `inbox` holds what the transport delivered since the last step
+  // (the messages of the previous step), in any order. Every message is
+  // checked and refused ones are counted in drops(); our own are ignored.
+  StepOutput Act(const Observation& obs, const Inbox& inbox);
 
   DroneId id() const { return id_; }
   const DroneMap& map() const { return map_; }
@@ -81,7 +92,9 @@ class DroneAgent {
     bool own;
   };
 
-  void ProcessInbox();
+  bool Valid(const MapDelta& d);
+  bool Valid(const Intent& i);
+  void ProcessInbox(const Inbox& inbox);
   void Learn(CellIndex c, CellState s, bool own);
   void Sense(const Observation& obs);
   bool ExploreStep(Decision* out);
@@ -93,7 +106,8 @@ class DroneAgent {
   DroneId id_;
   int num_drones_;
   DroneMap map_;
-  PathPlanner planner_;
+  std::unique_ptr<PathPlanner> own_planner_;
+  PathPlanner* planner_;
   IntentTable intents_;
   std::unique_ptr<Coordinator> coordinator_;
 
@@ -113,8 +127,7 @@ class DroneAgent {
   std::uint32_t delta_seq_ = 0;
   std::uint32_t intent_seq_ = 0;
 
-  std::vector<MapDelta> delta_inbox_;
-  std::vector<Intent> intent_inbox_;
+  std::vector<const MapDelta*> sorted_deltas_;
   std::vector<std::int64_t> last_delta_seq_;  // per sender, -1: none yet
   std::vector<std::int64_t> last_intent_seq_;
   RxDrops drops_;

@@ -25,13 +25,20 @@ class DroneMap {
   // Applies what is learned about a cell. Free states only move forward
   // (unexplored -> frontier -> visited); an obstacle is only learned about an
   // unexplored cell. Returns true if the map changed.
-  bool Merge(CellIndex c, CellState s);
+  bool Merge(CellIndex c, CellState s) {
+    const CellState old = states_[c];
+    // Fast path: nothing new (the common case when maps are shared).
+    if (old >= s || old == CellState::kObstacle) return false;
+    return Apply(c, old, s);
+  }
 
   int OpenCells(SubareaId s) const { return open_[s]; }
   int Frontiers(SubareaId s) const { return frontier_[s]; }
   int total_open() const { return total_open_; }
 
  private:
+  bool Apply(CellIndex c, CellState old, CellState s);
+
   const Grid* grid_;
   std::vector<CellState> states_;
   std::vector<int> open_;      // per subarea

@@ -1,6 +1,10 @@
 // The latest intent heard from every other drone (long-range information).
 // Old information stays until replaced: if a link fails, the coordinator
 // keeps working with what it last heard.
+//
+// It also remembers, per subarea, the fewest open cells any drone ever
+// reported for it (W). A report is an upper bound of the true count when it
+// is made, and true counts only fall, so the minimum stays an upper bound.
 #ifndef HEXSWARM_CORE_INTENT_TABLE_H_
 #define HEXSWARM_CORE_INTENT_TABLE_H_
 
@@ -12,7 +16,7 @@ namespace hexswarm {
 
 class IntentTable {
  public:
-  explicit IntentTable(int num_drones);
+  IntentTable(int num_drones, int num_subareas);
 
   // Keeps the intent if it is newer than the one held for its sender.
   void Update(const Intent& intent);
@@ -21,10 +25,13 @@ class IntentTable {
     return known_[d] ? &intents_[d] : nullptr;
   }
   int num_drones() const { return static_cast<int>(intents_.size()); }
+  // The fewest open cells reported for a subarea; -1 if none was reported.
+  int ReportedOpen(SubareaId s) const { return reported_open_[s]; }
 
  private:
   std::vector<Intent> intents_;
   std::vector<char> known_;
+  std::vector<int> reported_open_;
 };
 
 }  // namespace hexswarm

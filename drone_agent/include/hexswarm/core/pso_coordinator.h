@@ -10,10 +10,13 @@
 // (their intents' target cells) and its own, the open cell with the fewest
 // other drones "in its direction" (within cone_degrees of the bearing to it;
 // ties: nearer, then lower index). The drone then steps along a shortest path
-// towards the reachable open cell nearest to x + v. docs/ALGORITHMS.md gives
+// towards the open cell nearest to x + v among those it can reach in at most
+// 2 v_max steps more than p (the cells the velocity can point at). docs/ALGORITHMS.md gives
 // the reasons for the constants.
 #ifndef HEXSWARM_CORE_PSO_COORDINATOR_H_
 #define HEXSWARM_CORE_PSO_COORDINATOR_H_
+
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -41,6 +44,7 @@ class PsoCoordinator final : public Coordinator {
   int num_drones_;
   Rng rng_;
   Eigen::Vector2d velocity_ = Eigen::Vector2d::Zero();
+  std::vector<CellIndex> candidates_;
   SubareaId target_ = kNoSubarea;
   Step since_ = 0;
 };

@@ -24,6 +24,11 @@ class InProcessTransport final : public SwarmTransport {
   void SetNeighbourhood(const Neighbourhood& hood) override;
   std::string Implementation() const override { return "inprocess"; }
 
+  // The same as the Take* calls, without copying the messages (the
+  // simulator's path; the bus shares one copy of each message).
+  std::vector<std::shared_ptr<const MapDelta>> TakeSharedMapDeltas();
+  std::vector<std::shared_ptr<const Intent>> TakeSharedIntents();
+
  private:
   friend class InProcessBus;
   InProcessTransport(InProcessBus* bus, int endpoint) : bus_(bus), endpoint_(endpoint) {}
@@ -31,8 +36,8 @@ class InProcessTransport final : public SwarmTransport {
   InProcessBus* bus_;
   int endpoint_;
   Neighbourhood hood_;
-  std::vector<MapDelta> deltas_in_;
-  std::vector<Intent> intents_in_;
+  std::vector<std::shared_ptr<const MapDelta>> deltas_in_;
+  std::vector<std::shared_ptr<const Intent>> intents_in_;
 };
 
 class InProcessBus {
@@ -56,6 +61,7 @@ class InProcessBus {
   std::vector<std::unique_ptr<InProcessTransport>> endpoints_;
   std::vector<Pending> deltas_;
   std::vector<std::pair<int, Intent>> intents_;
+  std::vector<std::shared_ptr<const Intent>> shared_intents_;
 };
 
 }  // namespace hexswarm

@@ -46,9 +46,12 @@ class Simulation {
   std::unique_ptr<WorldRun> run_;
   std::unique_ptr<LinkFailures> links_;
   ZoneMap zones_;
+  PathPlanner planner_;  // shared scratch: agents are stepped one at a time
   InProcessBus bus_;
   std::vector<InProcessTransport*> endpoints_;
   std::vector<DroneAgent> agents_;
+  std::vector<std::int32_t> zone_;  // each endpoint's current zone
+  Inbox inbox_;
   std::vector<Move> moves_;
   TrafficStats traffic_;
   int max_steps_ = 0;
