@@ -50,6 +50,7 @@ class Harness {
 
 // What one endpoint has received so far.
 struct Inbox {
+  explicit Inbox(SwarmTransport* transport) : t(transport) {}
   SwarmTransport* t;
   std::vector<MapDelta> deltas;
   std::vector<Intent> intents;
@@ -266,8 +267,8 @@ std::vector<std::string> Transports() {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllTransports, TransportConformance, ::testing::ValuesIn(Transports()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           return info.param;
+                         [](const ::testing::TestParamInfo<std::string>& param) {
+                           return param.param;
                          });
 
 }  // namespace

@@ -1,2 +1,59 @@
+// The vendor factory: names, the environment variable, no silent fallback.
+#include <cstdlib>
+#include <string>
+
 #include <gtest/gtest.h>
-TEST(Placeholder, Todo) { GTEST_SKIP(); }
+
+#include "hexswarm/core/errors.h"
+#include "hexswarm/transport/transport_factory.h"
+
+namespace hexswarm {
+namespace {
+
+std::string MessageOf(const std::string& vendor) {
+  try {
+    CreateSwarmTransport(vendor, DdsEndpointConfig{});
+  } catch (const TransportError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TransportFactory, AvailableVendorsAreKnownNames) {
+  for (const auto& v : AvailableVendors()) {
+    EXPECT_TRUE(v == "fastdds" || v == "cyclonedds") << v;
+    EXPECT_EQ(ResolveVendor(v), v);
+  }
+}
+
+TEST(TransportFactory, UnknownVendorThrowsListingWhatIsBuilt) {
+  const std::string msg = MessageOf("opensplice");
+  EXPECT_NE(msg.find("'opensplice'"), std::string::npos) << msg;
+  for (const auto& v : AvailableVendors()) EXPECT_NE(msg.find(v), std::string::npos) << msg;
+  EXPECT_THROW(CreateAgentWorldLink("opensplice", DdsEndpointConfig{}), TransportError);
+  EXPECT_THROW(CreateWorldAgentLink("", DdsEndpointConfig{}), TransportError);
+  EXPECT_THROW(ResolveVendor("inprocess"), TransportError);
+}
+
+TEST(TransportFactory, EnvironmentVariableNamesTheVendorWhenNoFlagDoes) {
+  ASSERT_EQ(setenv(kDdsVendorEnvVar, "no_such_vendor", 1), 0);
+  EXPECT_THROW(ResolveVendor(""), TransportError);
+  for (const auto& v : AvailableVendors()) {
+    ASSERT_EQ(setenv(kDdsVendorEnvVar, v.c_str(), 1), 0);
+    EXPECT_EQ(ResolveVendor(""), v);
+    EXPECT_THROW(ResolveVendor("no_such_vendor"), TransportError) << "the flag wins";
+  }
+  ASSERT_EQ(unsetenv(kDdsVendorEnvVar), 0);
+  EXPECT_THROW(ResolveVendor(""), TransportError);
+}
+
+TEST(TransportFactory, MissingVendorFileThrows) {
+  for (const auto& v : AvailableVendors()) {
+    DdsEndpointConfig config;  // no vendor XML named
+    config.qos.partitions.global = "factory_test_" + v;
+    EXPECT_THROW(CreateWorldAgentLink(v, config), TransportError) << v;
+  }
+}
+
+}  // namespace
+}  // namespace hexswarm

@@ -1,5 +1,12 @@
 // Fast DDS implementations of the vendor-free TopicWriter / TopicReader.
-// A partition change is a set_qos on the publisher / subscriber.
+//
+// A partition change deletes and recreates the publisher / subscriber with its
+// writer / reader, although Fast DDS itself could set_qos them in place:
+// Cyclone DDS 0.10 ignores a remote endpoint's partition change, so in a mixed
+// fleet a Fast DDS writer moved by set_qos was intermittently never matched by
+// Cyclone readers of its new zone (cross_vendor_test). A new entity is a new
+// GUID that every vendor discovers afresh. A reader first keeps what it had
+// not yet handed out.
 #ifndef HEXSWARM_TRANSPORT_FASTDDS_FASTDDS_CHANNELS_H_
 #define HEXSWARM_TRANSPORT_FASTDDS_FASTDDS_CHANNELS_H_
 
@@ -44,17 +51,10 @@ class FastDdsWriter final : public dds::TopicWriter<Core> {
  public:
   FastDdsWriter(std::shared_ptr<FastDdsParticipant> participant, const std::string& topic,
                 const QosProfile& qos, const std::vector<std::string>& partitions)
-      : participant_(std::move(participant)), topic_(topic) {
-    publisher_ = CheckCreated(participant_->get()->create_publisher(ToPublisherQos(partitions)),
-                              "create_publisher for " + topic_);
-    writer_ = CheckCreated(publisher_->create_datawriter(TopicOf<Core>(*participant_, topic_),
-                                                         ToDataWriterQos(qos)),
-                           "create_datawriter for " + topic_);
+      : participant_(std::move(participant)), topic_(topic), qos_(ToDataWriterQos(qos)) {
+    Create(partitions);
   }
-  ~FastDdsWriter() override {
-    publisher_->delete_datawriter(writer_);
-    participant_->get()->delete_publisher(publisher_);
-  }
+  ~FastDdsWriter() override { Destroy(); }
 
   void Write(const Core& message) override {
     typename Wire<Core>::Type sample;
@@ -63,12 +63,29 @@ class FastDdsWriter final : public dds::TopicWriter<Core> {
   }
 
   void SetPartitions(const std::vector<std::string>& partitions) override {
-    Check(publisher_->set_qos(ToPublisherQos(partitions)), "set_qos (partition) on " + topic_);
+    Destroy();
+    Create(partitions);
   }
 
  private:
+  void Create(const std::vector<std::string>& partitions) {
+    publisher_ = CheckCreated(participant_->get()->create_publisher(ToPublisherQos(partitions)),
+                              "create_publisher for " + topic_);
+    writer_ = CheckCreated(
+        publisher_->create_datawriter(TopicOf<Core>(*participant_, topic_), qos_),
+        "create_datawriter for " + topic_);
+  }
+  void Destroy() {
+    if (publisher_ == nullptr) return;
+    if (writer_ != nullptr) publisher_->delete_datawriter(writer_);
+    participant_->get()->delete_publisher(publisher_);
+    publisher_ = nullptr;
+    writer_ = nullptr;
+  }
+
   std::shared_ptr<FastDdsParticipant> participant_;
   std::string topic_;
+  eprosima::fastdds::dds::DataWriterQos qos_;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
@@ -80,29 +97,15 @@ class FastDdsReader final : public dds::TopicReader<Core> {
                 const QosProfile& qos, const std::vector<std::string>& partitions)
       : participant_(std::move(participant)),
         topic_(topic),
-        own_prefix_(participant_->get()->guid().guidPrefix) {
-    subscriber_ = CheckCreated(participant_->get()->create_subscriber(ToSubscriberQos(partitions)),
-                               "create_subscriber for " + topic_);
-    reader_ = CheckCreated(subscriber_->create_datareader(TopicOf<Core>(*participant_, topic_),
-                                                          ToDataReaderQos(qos)),
-                           "create_datareader for " + topic_);
+        own_prefix_(participant_->get()->guid().guidPrefix),
+        qos_(ToDataReaderQos(qos)) {
+    Create(partitions);
   }
-  ~FastDdsReader() override {
-    subscriber_->delete_datareader(reader_);
-    participant_->get()->delete_subscriber(subscriber_);
-  }
+  ~FastDdsReader() override { Destroy(); }
 
   std::vector<Core> Take() override {
-    std::vector<Core> out;
-    typename Wire<Core>::Type sample;
-    eprosima::fastdds::dds::SampleInfo info;
-    while (reader_->take_next_sample(&sample, &info) ==
-           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      // No self-delivery: skip what this participant's own writers wrote.
-      if (info.sample_identity.writer_guid().guidPrefix == own_prefix_) continue;
-      out.push_back(FromWire(sample));
-    }
+    std::vector<Core> out = std::exchange(pending_, {});
+    TakeInto(&out);
     return out;
   }
 
@@ -113,15 +116,46 @@ class FastDdsReader final : public dds::TopicReader<Core> {
   }
 
   void SetPartitions(const std::vector<std::string>& partitions) override {
-    Check(subscriber_->set_qos(ToSubscriberQos(partitions)), "set_qos (partition) on " + topic_);
+    TakeInto(&pending_);
+    Destroy();
+    Create(partitions);
   }
 
  private:
+  void Create(const std::vector<std::string>& partitions) {
+    subscriber_ = CheckCreated(participant_->get()->create_subscriber(ToSubscriberQos(partitions)),
+                               "create_subscriber for " + topic_);
+    reader_ = CheckCreated(
+        subscriber_->create_datareader(TopicOf<Core>(*participant_, topic_), qos_),
+        "create_datareader for " + topic_);
+  }
+  void Destroy() {
+    if (subscriber_ == nullptr) return;
+    if (reader_ != nullptr) subscriber_->delete_datareader(reader_);
+    participant_->get()->delete_subscriber(subscriber_);
+    subscriber_ = nullptr;
+    reader_ = nullptr;
+  }
+
+  void TakeInto(std::vector<Core>* out) {
+    typename Wire<Core>::Type sample;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader_->take_next_sample(&sample, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      // No self-delivery: skip what this participant's own writers wrote.
+      if (info.sample_identity.writer_guid().guidPrefix == own_prefix_) continue;
+      out->push_back(FromWire(sample));
+    }
+  }
+
   std::shared_ptr<FastDdsParticipant> participant_;
   std::string topic_;
   eprosima::fastrtps::rtps::GuidPrefix_t own_prefix_;
+  eprosima::fastdds::dds::DataReaderQos qos_;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  std::vector<Core> pending_;  // taken before a partition change
 };
 
 }  // namespace hexswarm::fastdds
