@@ -27,6 +27,7 @@ endif()
 if(HEXSWARM_WITH_CYCLONEDDS)
   hexswarm_transport_test(cyclonedds_conversions_test unit hexswarm_cyclonedds_internal)
   hexswarm_transport_test(cyclonedds_qos_mapping_test unit hexswarm_cyclonedds_internal)
+  hexswarm_transport_test(cyclonedds_config_test dds hexswarm_cyclonedds_internal)
 endif()
 
 # One conformance binary, registered once per transport so that the in-process
