@@ -1,2 +1,8 @@
 include(GoogleTest)
 add_subdirectory(unit)
+add_subdirectory(integration)
+add_subdirectory(transport)
+if(HEXSWARM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,6 +1,13 @@
 add_executable(hexswarm_unit_tests
   grid_test.cc
+  path_planner_test.cc
+  exploration_test.cc
+  deadlock_test.cc
+  world_test.cc
+  link_failures_test.cc
+  scenario_loader_test.cc
 )
+target_include_directories(hexswarm_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(hexswarm_unit_tests PRIVATE
   hexswarm::sim hexswarm::config GTest::gtest_main hexswarm::warnings)
 gtest_discover_tests(hexswarm_unit_tests PROPERTIES LABELS unit)

@@ -1,11 +1,12 @@
 // Communication failures, per drone, as an alternating up/down process in
 // discrete steps.
 //
-// While a drone's link is up it fails at each step with probability
-// p = 1 - exp(-1 / MTBF), so the probability that it survives t steps is
-// R(t) = (1 - p)^t = exp(-t / MTBF), the paper's reliability. A failed link
-// is repaired at each following step with probability q = 1 / MTTR, a
-// geometric repair time of mean MTTR steps (MTTR >= 1). MTBF = 0 means the
+// A link that is up during a step fails at the next step with probability
+// p = 1 - exp(-1 / MTBF), so a link that came up at step s is still up at
+// step s + t with probability R(t) = (1 - p)^t = exp(-t / MTBF), the paper's
+// reliability. A failed link is down for at least one step and is repaired at
+// each following step with probability q = 1 / MTTR: a geometric repair time
+// of mean MTTR steps (MTTR >= 1). All links are up before step 0. MTBF = 0 means the
 // links never fail. Each drone has its own random stream, so adding drones
 // does not change the others' failures.
 #ifndef HEXSWARM_WORLD_LINK_FAILURES_H_

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs hexswarm's build and test dependencies from Debian 12's archive.
+# Uses sudo when not run as root.
+set -euo pipefail
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends \
+  build-essential cmake ninja-build pkg-config \
+  libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev \
+  libcli11-dev nlohmann-json3-dev libfmt-dev \
+  libfastrtps-dev libfastcdr-dev fastddsgen cyclonedds-dev cyclonedds-tools \
+  python3 python3-matplotlib python3-numpy python3-scipy \
+  libxml2-utils iproute2 procps

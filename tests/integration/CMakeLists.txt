@@ -1,0 +1,16 @@
+add_executable(hexswarm_integration_tests
+  coverage_test.cc
+  determinism_test.cc
+)
+target_include_directories(hexswarm_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(hexswarm_integration_tests PRIVATE
+  hexswarm::sim hexswarm::config GTest::gtest_main hexswarm::warnings)
+gtest_discover_tests(hexswarm_integration_tests PROPERTIES LABELS integration)
+
+add_executable(hexswarm_cli_tests cli_test.cc)
+target_compile_definitions(hexswarm_cli_tests PRIVATE
+  GROUND_WORLD_BIN="$<TARGET_FILE:ground_world>")
+target_link_libraries(hexswarm_cli_tests PRIVATE
+  nlohmann_json::nlohmann_json GTest::gtest_main hexswarm::warnings)
+add_dependencies(hexswarm_cli_tests ground_world)
+gtest_discover_tests(hexswarm_cli_tests PROPERTIES LABELS integration)

@@ -1,0 +1,88 @@
+// ground_world run as a user runs it: exit codes, messages, JSON.
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out;  // stdout and stderr
+};
+
+Result RunGroundWorld(const std::string& args) {
+  const std::string cmd = std::string(GROUND_WORLD_BIN) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+TEST(Cli, DefaultRunPrintsASummary) {
+  const Result r = RunGroundWorld("run");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("whrnn-src on a 40x40 hex grid"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("25 drones"), std::string::npos);
+  EXPECT_NE(r.out.find("full coverage in"), std::string::npos);
+}
+
+TEST(Cli, JsonHasEveryMetricAndTheParameters) {
+  const Result r = RunGroundWorld("run --json --width 20 --height 20 --drones 5 --seed 3");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key :
+       {"finished", "steps", "free_cells", "unvisited_cells", "total_visits",
+        "redundant_visits", "mean_visits_per_cell", "max_visits", "steps_to_90pct",
+        "path_length", "messages", "bytes", "trajectory_hash", "params"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["path_length"]["per_drone"].size(), 5u);
+  EXPECT_TRUE(j["messages"].contains("short_range"));
+  EXPECT_TRUE(j["bytes"].contains("long_range"));
+  EXPECT_EQ(j["params"]["width"], "20");
+  EXPECT_EQ(j["params"]["seed"], "3");
+  EXPECT_EQ(j["unvisited_cells"], 0);
+}
+
+TEST(Cli, StepLimitEndsTheRunUnfinished) {
+  const Result r = RunGroundWorld("run --json --max-steps 3");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["finished"].get<bool>());
+  EXPECT_EQ(j["steps"], 3);
+  EXPECT_GT(j["unvisited_cells"].get<int>(), 0);
+}
+
+struct Bad {
+  const char* args;
+  const char* expect;
+};
+
+class CliErrors : public ::testing::TestWithParam<Bad> {};
+
+TEST_P(CliErrors, ExitTwoAndNameTheProblem) {
+  const Result r = RunGroundWorld(GetParam().args);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(GetParam().expect), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("full coverage"), std::string::npos);  // nothing ran
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Every, CliErrors,
+    ::testing::Values(Bad{"run --width 0", "'width'"},
+                      Bad{"run --width 4 --height 4 --drones 20", "'drones'"},
+                      Bad{"run --obstacles 1", "'obstacles'"},
+                      Bad{"run --radius -2", "'radius'"},
+                      Bad{"run --algorithm nope", "'algorithm': 'nope'"},
+                      Bad{"run --set colour=red", "'colour'"},
+                      Bad{"run --drones many", "'drones': 'many'"},
+                      Bad{"run --config /nonexistent.yaml", "'config'"},
+                      Bad{"run --no-such-flag", "no-such-flag"}));
+
+}  // namespace

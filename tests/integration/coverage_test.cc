@@ -1,0 +1,146 @@
+// Every algorithm reaches full coverage on many random maps: several sizes,
+// densities and drone counts, 1 x N corridors, a single drone, more drones
+// than subareas, and regions walled off against the edge.
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "hexswarm/core/rng.h"
+#include "hexswarm/world/scenario_loader.h"
+#include "hexswarm/world/simulation.h"
+#include "support/ascii_world.h"
+
+namespace hexswarm {
+namespace {
+
+class Coverage : public ::testing::TestWithParam<Algorithm> {
+ protected:
+  Scenario Base() const {
+    Scenario s;
+    s.agent.algorithm = GetParam();
+    ApplyAlgorithmDefaults(&s.agent);
+    s.grid.kind = DefaultGrid(GetParam());
+    return s;
+  }
+  static void ExpectFinished(const RunMetrics& m, const std::string& what) {
+    EXPECT_TRUE(m.finished) << what << ": " << m.unvisited_cells << " unvisited after "
+                            << m.steps << " steps";
+    EXPECT_EQ(m.unvisited_cells, 0) << what;
+    EXPECT_EQ(m.refused_moves, 0u) << what;
+  }
+};
+
+// Plain RNN (qrnn, qrnn-src, hrnn-src) has the deadlock of the paper's
+// Fig. 4: two drones with the same view of the world can turn back and forth
+// for ever. whrnn-src's timestamp mechanism removes it, and PSO has no such
+// coupling. So whrnn-src and pso must finish every map; the plain RNN
+// variants must finish at least 50 of 60, and every map they do not finish
+// must end in exactly that deadlock (a two-step cycle), never anything else.
+bool HasDeadlockProtection(Algorithm a) {
+  return a == Algorithm::kWhrnnSrc || a == Algorithm::kPso;
+}
+
+TEST_P(Coverage, FiftyRandomMaps) {
+  Rng rng(2024, static_cast<std::uint64_t>(GetParam()));
+  const int maps = HasDeadlockProtection(GetParam()) ? 50 : 60;
+  int finished = 0;
+  for (int i = 0; i < maps; ++i) {
+    Scenario s = Base();
+    s.grid.width = 6 + static_cast<int>(rng.UniformInt(25));
+    s.grid.height = 6 + static_cast<int>(rng.UniformInt(25));
+    s.grid.subarea = std::vector<int>{3, 4, 5, 8}[rng.UniformInt(4)];
+    if (i % 5 == 4) s.grid.kind = s.grid.kind == GridKind::kHex ? GridKind::kSquare : GridKind::kHex;
+    s.obstacles = std::vector<double>{0.0, 0.1, 0.2, 0.3}[rng.UniformInt(4)];
+    s.drones = 1 + static_cast<int>(rng.UniformInt(30));
+    s.agent.radius = std::vector<double>{0.0, 3.0, 5.0, 10.0}[rng.UniformInt(4)];
+    s.agent.relay = rng.UniformInt(2) == 1;
+    s.mtbf = i % 7 == 3 ? 3.0 : 0.0;
+    s.seed = 100 + static_cast<std::uint64_t>(i);
+    std::string what = "map " + std::to_string(i) + ":";
+    for (const auto& [k, v] : DescribeScenario(s)) what += " " + k + "=" + v;
+    Simulation sim(s);
+    std::vector<std::vector<CellIndex>> last;  // positions of the last 4 steps
+    while (sim.StepOnce()) {
+      last.push_back(sim.world_run().positions());
+      if (last.size() > 4) last.erase(last.begin());
+    }
+    const RunMetrics m = sim.Metrics();
+    if (HasDeadlockProtection(GetParam())) {
+      ExpectFinished(m, what);
+    } else if (!m.finished) {
+      ASSERT_EQ(last.size(), 4u) << what;
+      EXPECT_EQ(last[0], last[2]) << what << ": stuck, but not in a 2-cycle";
+      EXPECT_EQ(last[1], last[3]) << what << ": stuck, but not in a 2-cycle";
+      EXPECT_NE(last[0], last[1]) << what << ": stuck without moving";
+    }
+    EXPECT_EQ(m.refused_moves, 0u) << what;
+    finished += m.finished;
+  }
+  EXPECT_GE(finished, 50);
+}
+
+TEST_P(Coverage, OneByNCorridors) {
+  for (int n : {1, 2, 7, 40}) {
+    for (bool vertical : {false, true}) {
+      Scenario s = Base();
+      s.grid.width = vertical ? 1 : n;
+      s.grid.height = vertical ? n : 1;
+      s.grid.subarea = 4;
+      s.obstacles = 0.0;
+      s.drones = std::min(n, 3);
+      Simulation sim(s);
+      ExpectFinished(sim.Run(), "corridor " + std::to_string(n));
+    }
+  }
+}
+
+TEST_P(Coverage, ASingleDrone) {
+  Scenario s = Base();
+  s.grid.width = 20;
+  s.grid.height = 15;
+  s.drones = 1;
+  Simulation sim(s);
+  ExpectFinished(sim.Run(), "single drone");
+}
+
+TEST_P(Coverage, MoreDronesThanSubareas) {
+  Scenario s = Base();
+  s.grid.width = 12;
+  s.grid.height = 12;
+  s.grid.subarea = 6;
+  s.drones = 40;
+  Simulation sim(s);
+  ExpectFinished(sim.Run(), "40 drones");
+}
+
+TEST_P(Coverage, RegionsWalledAgainstTheEdge) {
+  // A pocket in the top-right corner reachable only through a one-cell gap,
+  // and a strip along the bottom edge behind a wall.
+  const auto w = testing::ParseAscii({"A.......#....",
+                                      ".B......#....",
+                                      "........#....",
+                                      "........##.##",
+                                      ".............",
+                                      "#######.#####",
+                                      "............."},
+                                     DefaultGrid(GetParam()), 4);
+  Scenario s = Base();
+  s.grid = w.spec;
+  Simulation sim(s, w.obstacles, w.starts);
+  ASSERT_TRUE(sim.world().FreeCellsConnected());
+  ExpectFinished(sim.Run(), "walled regions");
+}
+
+INSTANTIATE_TEST_SUITE_P(AllAlgorithms, Coverage,
+                         ::testing::Values(Algorithm::kPso, Algorithm::kQrnn,
+                                           Algorithm::kQrnnSrc, Algorithm::kHrnnSrc,
+                                           Algorithm::kWhrnnSrc),
+                         [](const auto& param_info) {
+                           std::string n = ToString(param_info.param);
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace hexswarm
