@@ -1,16 +1,20 @@
 // ground_world: the world of a hexswarm run, and the commands around it.
+// Each command lives in its own file and registers here with one line.
+#include <functional>
 #include <iostream>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "command.h"
 #include "hexswarm/core/errors.h"
 #include "run_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"hexswarm ground_world: simulate, launch and evaluate drone swarms"};
   app.require_subcommand(1);
-  hexswarm::cli::RunOptions run;
-  hexswarm::cli::AddRunCommand(&app, &run);
+  std::vector<hexswarm::cli::Command> commands;
+  commands.push_back(hexswarm::cli::MakeRunCommand(&app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -20,7 +24,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    if (app.got_subcommand("run")) return hexswarm::cli::RunCommand(run);
+    for (const auto& command : commands) {
+      if (command.app->parsed()) return command.run();
+    }
   } catch (const hexswarm::ConfigError& e) {
     std::cerr << "ground_world: " << e.what() << "\n";
     return 2;

@@ -2,19 +2,11 @@
 #ifndef HEXSWARM_GROUND_WORLD_CLI_RUN_COMMAND_H_
 #define HEXSWARM_GROUND_WORLD_CLI_RUN_COMMAND_H_
 
-#include <CLI/CLI.hpp>
-
-#include "scenario_flags.h"
+#include "command.h"
 
 namespace hexswarm::cli {
 
-struct RunOptions {
-  ScenarioFlags scenario;
-  bool json = false;
-};
-
-void AddRunCommand(CLI::App* app, RunOptions* options);
-int RunCommand(const RunOptions& options);
+Command MakeRunCommand(CLI::App* parent);
 
 }  // namespace hexswarm::cli
 
