@@ -1,5 +1,6 @@
 #include "hexswarm/core/grid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -146,6 +147,24 @@ bool Grid::AreMoveNeighbours(CellIndex a, CellIndex b) const {
     if (MoveNeighbour(a, d) == b) return true;
   }
   return false;
+}
+
+std::vector<CellIndex> Grid::CellsNear(const Eigen::Vector2d& p, double radius) const {
+  // Centres are at most 1 apart per index step in x (sqrt(3)/2 on hex) and
+  // y, so a box of radius + 1 around the point holds every candidate.
+  const double sx = kind() == GridKind::kHex ? std::sqrt(3.0) / 2.0 : 1.0;
+  const int x0 = std::max(0, static_cast<int>(std::floor((p.x() - radius) / sx)) - 1);
+  const int x1 = std::min(width() - 1, static_cast<int>(std::ceil((p.x() + radius) / sx)) + 1);
+  const int y0 = std::max(0, static_cast<int>(std::floor(p.y() - radius)) - 1);
+  const int y1 = std::min(height() - 1, static_cast<int>(std::ceil(p.y() + radius)) + 1);
+  std::vector<CellIndex> out;
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const CellIndex c = Index(x, y);
+      if ((centre_[c] - p).norm() <= radius) out.push_back(c);
+    }
+  }
+  return out;
 }
 
 Eigen::Vector2i Grid::Axial(CellIndex c) const {

@@ -94,6 +94,9 @@ class Grid {
     return (centre_[a] - centre_[b]).norm();
   }
 
+  // The cells whose centres lie within `radius` of point p (in index order).
+  std::vector<CellIndex> CellsNear(const Eigen::Vector2d& p, double radius) const;
+
   // Axial coordinates of a hex cell (also defined, as (x, y), on squares).
   Eigen::Vector2i Axial(CellIndex c) const;
 

@@ -10,8 +10,8 @@
 // (their intents' target cells) and its own, the open cell with the fewest
 // other drones "in its direction" (within cone_degrees of the bearing to it;
 // ties: nearer, then lower index). The drone then steps along a shortest path
-// towards the open cell nearest to x + v among those it can reach in at most
-// 2 v_max steps more than p (the cells the velocity can point at). docs/ALGORITHMS.md gives
+// (A*, cached while its goal stays the same) towards the open cell nearest to
+// x + v within two cells of it, or towards p if there is none. docs/ALGORITHMS.md gives
 // the reasons for the constants.
 #ifndef HEXSWARM_CORE_PSO_COORDINATOR_H_
 #define HEXSWARM_CORE_PSO_COORDINATOR_H_
@@ -37,14 +37,21 @@ class PsoCoordinator final : public Coordinator {
   Step since() const override { return since_; }
 
  private:
-  CellIndex GlobalBest(const CoordinationInput& in, CellIndex own_best) const;
+  CellIndex GlobalBest(const CoordinationInput& in, CellIndex own_best);
+  CellIndex NearestOpen(const DroneMap& map, const Eigen::Vector2d& p,
+                        double within) const;
+  // The next cell on a shortest path to goal, or kNoCell if unreachable.
+  CellIndex StepTowards(const CoordinationInput& in, CellIndex goal);
 
   const Grid* grid_;
   PsoParams pso_;
   int num_drones_;
   Rng rng_;
   Eigen::Vector2d velocity_ = Eigen::Vector2d::Zero();
-  std::vector<CellIndex> candidates_;
+  CellIndex personal_ = kNoCell;
+  std::vector<double> bearings_;  // scratch for GlobalBest
+  std::vector<CellIndex> path_;
+  std::size_t path_pos_ = 0;
   SubareaId target_ = kNoSubarea;
   Step since_ = 0;
 };
