@@ -38,6 +38,8 @@ void Simulation::Init(std::vector<CellIndex> starts) {
     zone_.push_back(zones_.ZoneOf(run_->position(d)));
   }
   moves_.resize(static_cast<std::size_t>(n));
+  deltas_in_.resize(static_cast<std::size_t>(n));
+  intents_in_.resize(static_cast<std::size_t>(n));
 }
 
 bool Simulation::StepOnce() {
@@ -46,11 +48,11 @@ bool Simulation::StepOnce() {
   const int n = run_->num_drones();
   for (DroneId d = 0; d < n; ++d) {
     InProcessTransport* ep = endpoints_[d];
-    const auto deltas = ep->TakeSharedMapDeltas();
-    const auto intents = ep->TakeSharedIntents();
+    ep->TakeShared(&deltas_in_[d]);
+    ep->TakeShared(&intents_in_[d]);
     inbox_.clear();
-    for (const auto& m : deltas) inbox_.deltas.push_back(m.get());
-    for (const auto& i : intents) inbox_.intents.push_back(i.get());
+    for (const auto& m : deltas_in_[d]) inbox_.deltas.push_back(m.get());
+    for (const auto& i : intents_in_[d]) inbox_.intents.push_back(i.get());
     const std::int32_t zone = zones_.ZoneOf(run_->position(d));
     if (zone != zone_[d]) {
       ep->SetNeighbourhood(zones_.NeighbourhoodOf(run_->position(d)));

@@ -29,12 +29,14 @@ std::vector<Intent> InProcessTransport::TakeIntents() {
   return out;
 }
 
-std::vector<std::shared_ptr<const MapDelta>> InProcessTransport::TakeSharedMapDeltas() {
-  return std::exchange(deltas_in_, {});
+void InProcessTransport::TakeShared(std::vector<std::shared_ptr<const MapDelta>>* out) {
+  out->clear();
+  out->swap(deltas_in_);
 }
 
-std::vector<std::shared_ptr<const Intent>> InProcessTransport::TakeSharedIntents() {
-  return std::exchange(intents_in_, {});
+void InProcessTransport::TakeShared(std::vector<std::shared_ptr<const Intent>>* out) {
+  out->clear();
+  out->swap(intents_in_);
 }
 
 void InProcessTransport::SetNeighbourhood(const Neighbourhood& hood) {

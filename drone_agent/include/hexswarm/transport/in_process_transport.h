@@ -24,10 +24,11 @@ class InProcessTransport final : public SwarmTransport {
   void SetNeighbourhood(const Neighbourhood& hood) override;
   std::string Implementation() const override { return "inprocess"; }
 
-  // The same as the Take* calls, without copying the messages (the
-  // simulator's path; the bus shares one copy of each message).
-  std::vector<std::shared_ptr<const MapDelta>> TakeSharedMapDeltas();
-  std::vector<std::shared_ptr<const Intent>> TakeSharedIntents();
+  // The same as the Take* calls without copying the messages (the
+  // simulator's path; the bus shares one copy of each message). `out` is
+  // replaced; its old capacity is reused for the next delivery.
+  void TakeShared(std::vector<std::shared_ptr<const MapDelta>>* out);
+  void TakeShared(std::vector<std::shared_ptr<const Intent>>* out);
 
  private:
   friend class InProcessBus;

@@ -51,6 +51,9 @@ class Simulation {
   std::vector<InProcessTransport*> endpoints_;
   std::vector<DroneAgent> agents_;
   std::vector<std::int32_t> zone_;  // each endpoint's current zone
+  // Per drone: what the bus delivered (kept so their capacity is reused).
+  std::vector<std::vector<std::shared_ptr<const MapDelta>>> deltas_in_;
+  std::vector<std::vector<std::shared_ptr<const Intent>>> intents_in_;
   Inbox inbox_;
   std::vector<Move> moves_;
   TrafficStats traffic_;
