@@ -31,3 +31,23 @@ target_link_libraries(hexswarm_transport_inprocess
 
 # Transports beyond the in-process bus: QoS profiles, DDS adapters, factory.
 add_subdirectory(src/transport)
+
+# The module around one DroneAgent: gathers what the transport delivered,
+# acts, publishes (vendor-free: only the transport interfaces).
+add_library(hexswarm_agent_node
+  src/node/run_config.cc
+  src/node/inbox_gatherer.cc
+  src/node/agent_node.cc
+)
+add_library(hexswarm::agent_node ALIAS hexswarm_agent_node)
+target_compile_definitions(hexswarm_agent_node
+  PRIVATE HEXSWARM_SOURCE_QOS_DIR="${HEXSWARM_QOS_DIR}")
+target_link_libraries(hexswarm_agent_node
+  PUBLIC hexswarm::core hexswarm::qos
+  PRIVATE hexswarm::warnings)
+
+# One drone as its own process, the vendor chosen at run time.
+add_executable(drone_agent src/agent_main.cc)
+target_link_libraries(drone_agent PRIVATE
+  hexswarm::agent_node hexswarm::transport_dds hexswarm::scenario_flags CLI11::CLI11
+  hexswarm::warnings)

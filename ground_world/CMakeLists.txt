@@ -32,10 +32,36 @@ target_link_libraries(hexswarm_sim
   PUBLIC hexswarm::world hexswarm::transport_inprocess
   PRIVATE hexswarm::config nlohmann_json::nlohmann_json fmt::fmt hexswarm::warnings)
 
+# The scenario flags of every command that runs a scenario, shared with the
+# drone_agent binary so that both rebuild the same scenario.
+add_library(hexswarm_scenario_flags src/cli/scenario_flags.cc)
+add_library(hexswarm::scenario_flags ALIAS hexswarm_scenario_flags)
+target_include_directories(hexswarm_scenario_flags PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/cli>)
+target_link_libraries(hexswarm_scenario_flags
+  PUBLIC hexswarm::world CLI11::CLI11
+  PRIVATE hexswarm::config hexswarm::warnings)
+
+# The world as a DDS participant (vendor-free: the world link interface) and
+# the launcher's process management.
+add_library(hexswarm_dds_world
+  src/dds_world/world_node.cc
+  src/dds_world/agent_processes.cc
+)
+add_library(hexswarm::dds_world ALIAS hexswarm_dds_world)
+target_include_directories(hexswarm_dds_world PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
+target_link_libraries(hexswarm_dds_world
+  PUBLIC hexswarm::world hexswarm::agent_node
+  PRIVATE hexswarm::warnings)
+
 add_executable(ground_world
   src/cli/main.cc
-  src/cli/scenario_flags.cc
   src/cli/run_command.cc
+  src/cli/world_command.cc
+  src/cli/launch_command.cc
+  src/cli/dds_run_flags.cc
 )
 target_link_libraries(ground_world PRIVATE
-  hexswarm::sim hexswarm::config CLI11::CLI11 hexswarm::warnings)
+  hexswarm::sim hexswarm::config hexswarm::scenario_flags hexswarm::dds_world
+  hexswarm::transport_dds CLI11::CLI11 hexswarm::warnings)

@@ -26,7 +26,7 @@ partitions:
 profiles:
   map_delta:
     reliability: reliable
-    durability: volatile
+    durability: transient_local
     history: keep_last
     depth: 64
     deadline_ms: 0
@@ -37,7 +37,7 @@ profiles:
     partition: zone
   intent:
     reliability: reliable
-    durability: volatile
+    durability: transient_local
     history: keep_last
     depth: 16
     deadline_ms: 0
@@ -70,7 +70,7 @@ profiles:
     partition: global
   move:
     reliability: reliable
-    durability: volatile
+    durability: transient_local
     history: keep_last
     depth: 16
     deadline_ms: 0

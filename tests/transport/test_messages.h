@@ -44,14 +44,18 @@ inline Tick SampleTick(std::size_t drones) {
   t.step = 42;
   for (std::size_t i = 0; i < drones; ++i) {
     t.sent.push_back(SentCount{static_cast<DroneId>(i), static_cast<std::int32_t>(i % 5),
-                               static_cast<std::uint32_t>(i * 2), 1});
+                               static_cast<std::uint32_t>(i * 2), 1,
+                               static_cast<std::uint32_t>(i * 3 + 7), 4000000000u});
   }
   return t;
 }
 
 inline Observation SampleObservation() { return Observation{3, 77, 1599, 0xA5, false}; }
 
-inline MoveReport SampleMove() { return MoveReport{Move{3, 77, 1600}, SentCount{3, 9, 2, 1}}; }
+inline MoveReport SampleMove() {
+  return MoveReport{Move{3, 77, 1600}, SentCount{3, 9, 2, 1, 17, 4000000001u}, 1234, 56,
+                    (1ULL << 40) + 3};
+}
 
 inline Heartbeat SampleHeartbeat() { return Heartbeat{3, 77, AgentState::kFailed}; }
 

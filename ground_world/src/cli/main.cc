@@ -8,13 +8,17 @@
 
 #include "command.h"
 #include "hexswarm/core/errors.h"
+#include "launch_command.h"
 #include "run_command.h"
+#include "world_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"hexswarm ground_world: simulate, launch and evaluate drone swarms"};
   app.require_subcommand(1);
   std::vector<hexswarm::cli::Command> commands;
   commands.push_back(hexswarm::cli::MakeRunCommand(&app));
+  commands.push_back(hexswarm::cli::MakeWorldCommand(&app));
+  commands.push_back(hexswarm::cli::MakeLaunchCommand(&app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -17,6 +17,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,17 +28,25 @@
 namespace hexswarm {
 
 // What one drone published during one step: `deltas` map deltas in partition
-// `zone`, and `intents` intents.
+// `zone`, and `intents` intents, with the sequence number of the last of each
+// (meaningful when the count is > 0): a lockstep receiver waits for exactly
+// these messages, so a spoofed one with a stale sequence cannot stand in.
 struct SentCount {
   DroneId drone = -1;
   std::int32_t zone = 0;
   std::uint32_t deltas = 0;
   std::uint32_t intents = 0;
+  std::uint32_t delta_sequence = 0;
+  std::uint32_t intent_sequence = 0;
   friend bool operator==(const SentCount& a, const SentCount& b) {
     return a.drone == b.drone && a.zone == b.zone && a.deltas == b.deltas &&
-           a.intents == b.intents;
+           a.intents == b.intents && a.delta_sequence == b.delta_sequence &&
+           a.intent_sequence == b.intent_sequence;
   }
 };
+
+// The step of the Tick with which the world ends a run: every agent exits.
+inline constexpr Step kRunOverStep = std::numeric_limits<Step>::max();
 
 struct Tick {
   std::uint64_t run_id = 0;
@@ -51,8 +60,14 @@ struct Tick {
 struct MoveReport {
   Move move;
   SentCount sent;  // what the drone published during move.step
+  // Their sizes as the metrics count them (core WireSize).
+  std::uint32_t delta_bytes = 0;
+  std::uint32_t intent_bytes = 0;
+  // Received messages the agent refused so far (bad input), cumulative.
+  std::uint64_t dropped = 0;
   friend bool operator==(const MoveReport& a, const MoveReport& b) {
-    return a.move == b.move && a.sent == b.sent;
+    return a.move == b.move && a.sent == b.sent && a.delta_bytes == b.delta_bytes &&
+           a.intent_bytes == b.intent_bytes && a.dropped == b.dropped;
   }
 };
 

@@ -15,11 +15,13 @@ void CheckBound(std::size_t size, std::uint32_t bound, const char* what) {
 }
 
 hexswarm_msg_SentCount ToWire(const SentCount& in) {
-  return hexswarm_msg_SentCount{in.drone, in.zone, in.deltas, in.intents};
+  return hexswarm_msg_SentCount{in.drone,   in.zone,           in.deltas,
+                                in.intents, in.delta_sequence, in.intent_sequence};
 }
 
 SentCount FromWire(const hexswarm_msg_SentCount& in) {
-  return SentCount{in.drone, in.zone, in.deltas, in.intents};
+  return SentCount{in.drone,   in.zone,           in.deltas,
+                   in.intents, in.delta_sequence, in.intent_sequence};
 }
 
 // Points a Cyclone sequence at a vector's storage, without giving it away.
@@ -126,10 +128,14 @@ void ToWire(const MoveReport& in, hexswarm_msg_Move* out, WireStorage* /*storage
   out->step = in.move.step;
   out->target = in.move.target;
   out->sent = ToWire(in.sent);
+  out->delta_bytes = in.delta_bytes;
+  out->intent_bytes = in.intent_bytes;
+  out->dropped = in.dropped;
 }
 
 MoveReport FromWire(const hexswarm_msg_Move& in) {
-  return MoveReport{Move{in.drone, in.step, in.target}, FromWire(in.sent)};
+  return MoveReport{Move{in.drone, in.step, in.target}, FromWire(in.sent), in.delta_bytes,
+                    in.intent_bytes, in.dropped};
 }
 
 void ToWire(const Heartbeat& in, hexswarm_msg_Heartbeat* out, WireStorage* /*storage*/) {

@@ -2,7 +2,9 @@
 // Cyclone 0.10 cannot change a partition at run time (dds_set_qos returns
 // UNSUPPORTED, and it ignores a remote peer's partition change), so a
 // partition change deletes and recreates the publisher / subscriber with its
-// writer / reader; a reader first keeps what it had not yet handed out.
+// writer / reader; a reader first keeps what it had not yet handed out. A
+// writer keeps its previous publisher alive until the next change, so that a
+// reader that matches it late still gets its history (transient_local).
 #ifndef HEXSWARM_TRANSPORT_CYCLONEDDS_CYCLONEDDS_CHANNELS_H_
 #define HEXSWARM_TRANSPORT_CYCLONEDDS_CYCLONEDDS_CHANNELS_H_
 
@@ -57,7 +59,10 @@ class CycloneDdsWriter final : public dds::TopicWriter<Core> {
       : participant_(std::move(participant)), topic_(topic), qos_(ToEndpointQos(qos)) {
     Create(partitions);
   }
-  ~CycloneDdsWriter() override { dds_delete(publisher_); }
+  ~CycloneDdsWriter() override {
+    if (retired_ != 0) dds_delete(retired_);
+    dds_delete(publisher_);
+  }
 
   void Write(const Core& message) override {
     typename Wire<Core>::Type sample{};
@@ -67,7 +72,8 @@ class CycloneDdsWriter final : public dds::TopicWriter<Core> {
   }
 
   void SetPartitions(const std::vector<std::string>& partitions) override {
-    dds_delete(publisher_);  // with its writer
+    if (retired_ != 0) dds_delete(retired_);  // with its writer
+    retired_ = publisher_;
     publisher_ = writer_ = 0;
     Create(partitions);
   }
@@ -87,6 +93,7 @@ class CycloneDdsWriter final : public dds::TopicWriter<Core> {
   QosPtr qos_;
   dds_entity_t publisher_ = 0;
   dds_entity_t writer_ = 0;
+  dds_entity_t retired_ = 0;  // the previous partitions' publisher, until the next change
 };
 
 template <typename Core>

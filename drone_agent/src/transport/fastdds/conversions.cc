@@ -19,10 +19,13 @@ void ToWire(const SentCount& in, msg::SentCount* out) {
   out->zone(in.zone);
   out->deltas(in.deltas);
   out->intents(in.intents);
+  out->delta_sequence(in.delta_sequence);
+  out->intent_sequence(in.intent_sequence);
 }
 
 SentCount FromWire(const msg::SentCount& in) {
-  return SentCount{in.drone(), in.zone(), in.deltas(), in.intents()};
+  return SentCount{in.drone(),  in.zone(),           in.deltas(),
+                   in.intents(), in.delta_sequence(), in.intent_sequence()};
 }
 
 }  // namespace
@@ -119,10 +122,14 @@ void ToWire(const MoveReport& in, msg::Move* out) {
   out->step(in.move.step);
   out->target(in.move.target);
   ToWire(in.sent, &out->sent());
+  out->delta_bytes(in.delta_bytes);
+  out->intent_bytes(in.intent_bytes);
+  out->dropped(in.dropped);
 }
 
 MoveReport FromWire(const msg::Move& in) {
-  return MoveReport{Move{in.drone(), in.step(), in.target()}, FromWire(in.sent())};
+  return MoveReport{Move{in.drone(), in.step(), in.target()}, FromWire(in.sent()),
+                    in.delta_bytes(), in.intent_bytes(), in.dropped()};
 }
 
 void ToWire(const Heartbeat& in, msg::Heartbeat* out) {

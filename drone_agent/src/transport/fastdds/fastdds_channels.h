@@ -6,7 +6,10 @@
 // fleet a Fast DDS writer moved by set_qos was intermittently never matched by
 // Cyclone readers of its new zone (cross_vendor_test). A new entity is a new
 // GUID that every vendor discovers afresh. A reader first keeps what it had
-// not yet handed out.
+// not yet handed out. A writer keeps its previous publisher alive until the
+// next change, so that a reader that matches it late still gets its history
+// (transient_local): in lockstep, by the next change every reader has taken
+// what the old writer wrote.
 #ifndef HEXSWARM_TRANSPORT_FASTDDS_FASTDDS_CHANNELS_H_
 #define HEXSWARM_TRANSPORT_FASTDDS_FASTDDS_CHANNELS_H_
 
@@ -54,40 +57,51 @@ class FastDdsWriter final : public dds::TopicWriter<Core> {
       : participant_(std::move(participant)), topic_(topic), qos_(ToDataWriterQos(qos)) {
     Create(partitions);
   }
-  ~FastDdsWriter() override { Destroy(); }
+  ~FastDdsWriter() override {
+    Destroy(&retired_);
+    Destroy(&current_);
+  }
 
   void Write(const Core& message) override {
     typename Wire<Core>::Type sample;
     ToWire(message, &sample);
-    if (!writer_->write(&sample)) ThrowFastDdsError("write on " + topic_, "DataWriter::write failed");
+    if (!current_.writer->write(&sample)) {
+      ThrowFastDdsError("write on " + topic_, "DataWriter::write failed");
+    }
   }
 
   void SetPartitions(const std::vector<std::string>& partitions) override {
-    Destroy();
+    Destroy(&retired_);
+    retired_ = std::exchange(current_, Entities{});
     Create(partitions);
   }
 
  private:
+  struct Entities {
+    eprosima::fastdds::dds::Publisher* publisher = nullptr;
+    eprosima::fastdds::dds::DataWriter* writer = nullptr;
+  };
+
   void Create(const std::vector<std::string>& partitions) {
-    publisher_ = CheckCreated(participant_->get()->create_publisher(ToPublisherQos(partitions)),
-                              "create_publisher for " + topic_);
-    writer_ = CheckCreated(
-        publisher_->create_datawriter(TopicOf<Core>(*participant_, topic_), qos_),
+    current_.publisher = CheckCreated(
+        participant_->get()->create_publisher(ToPublisherQos(partitions)),
+        "create_publisher for " + topic_);
+    current_.writer = CheckCreated(
+        current_.publisher->create_datawriter(TopicOf<Core>(*participant_, topic_), qos_),
         "create_datawriter for " + topic_);
   }
-  void Destroy() {
-    if (publisher_ == nullptr) return;
-    if (writer_ != nullptr) publisher_->delete_datawriter(writer_);
-    participant_->get()->delete_publisher(publisher_);
-    publisher_ = nullptr;
-    writer_ = nullptr;
+  void Destroy(Entities* e) {
+    if (e->publisher == nullptr) return;
+    if (e->writer != nullptr) e->publisher->delete_datawriter(e->writer);
+    participant_->get()->delete_publisher(e->publisher);
+    *e = Entities{};
   }
 
   std::shared_ptr<FastDdsParticipant> participant_;
   std::string topic_;
   eprosima::fastdds::dds::DataWriterQos qos_;
-  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  Entities current_;
+  Entities retired_;  // the previous partitions' writer, until the next change
 };
 
 template <typename Core>

@@ -1,0 +1,78 @@
+// One drone over a swarm transport and a world link: the module around the
+// pure DroneAgent (PX4-style: the core knows nothing of DDS). Vendor-free: it
+// only sees the SwarmTransport and AgentWorldLink interfaces.
+//
+// Per step: wait for the world's Tick and this drone's Observation; gather
+// the swarm messages of the previous step (lockstep: until every message the
+// Tick announces for this drone has arrived, with a timeout that is reported;
+// real time: what has arrived); move the short-range partitions when the
+// drone's zone changed; Act; publish the map delta and intent; publish the
+// MoveReport. Ends when the world says the run is over, or on `stop`.
+#ifndef HEXSWARM_NODE_AGENT_NODE_H_
+#define HEXSWARM_NODE_AGENT_NODE_H_
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <iosfwd>
+
+#include "hexswarm/core/drone_agent.h"
+#include "hexswarm/core/grid.h"
+#include "hexswarm/core/transport.h"
+#include "hexswarm/core/zones.h"
+#include "hexswarm/node/inbox_gatherer.h"
+#include "hexswarm/node/run_config.h"
+#include "hexswarm/transport/world_link.h"
+
+namespace hexswarm {
+
+struct AgentNodeOptions {
+  RunMode mode = RunMode::kLockstep;
+  std::chrono::milliseconds start_timeout{120000};  // until the first tick
+  std::chrono::milliseconds tick_timeout{60000};    // between ticks
+  std::chrono::milliseconds gather_timeout{10000};  // lockstep: last step's messages
+  std::chrono::milliseconds heartbeat_period{1000};
+};
+
+struct AgentNodeResult {
+  enum class End { kRunOver, kStopped, kTimeout };
+  End end = End::kStopped;
+  Step steps = 0;              // steps acted
+  RxDrops drops;               // refused by the DroneAgent
+  std::uint64_t bad_step = 0;  // refused by the gatherer
+  std::uint64_t gather_timeouts = 0;
+  std::uint64_t dropped() const { return drops.total() + bad_step; }
+};
+
+class AgentNode {
+ public:
+  // `transport` and `link` must outlive the node; `transport` starts in the
+  // neighbourhood of any zone (the node sets it before the first step).
+  AgentNode(const Grid& grid, const AgentParams& params, DroneId id, int num_drones,
+            std::uint64_t seed, SwarmTransport* transport, AgentWorldLink* link,
+            AgentNodeOptions options, std::ostream* log);
+
+  AgentNodeResult Run(const std::atomic<bool>& stop);
+
+ private:
+  bool StepOnce(const Tick& tick, const Observation& obs, const std::atomic<bool>& stop);
+  void Gather(const std::atomic<bool>& stop);
+  void Beat(Step step, AgentState state, bool force);
+
+  ZoneMap zones_;
+  DroneAgent agent_;
+  DroneId id_;
+  SwarmTransport* transport_;
+  AgentWorldLink* link_;
+  AgentNodeOptions options_;
+  std::ostream* log_;
+  InboxGatherer gatherer_;
+  Neighbourhood hood_;
+  bool hood_set_ = false;
+  std::chrono::steady_clock::time_point last_beat_{};
+  AgentNodeResult result_;
+};
+
+}  // namespace hexswarm
+
+#endif  // HEXSWARM_NODE_AGENT_NODE_H_

@@ -1,0 +1,45 @@
+// How a DDS run is named: which QoS/vendor files, which three domain ids and
+// which partition names. The world, every agent, the launcher and the tests
+// build their endpoint configs here, so that they always agree.
+#ifndef HEXSWARM_NODE_RUN_CONFIG_H_
+#define HEXSWARM_NODE_RUN_CONFIG_H_
+
+#include <string>
+
+#include "hexswarm/core/types.h"
+#include "hexswarm/transport/dds_endpoint_config.h"
+
+namespace hexswarm {
+
+// The modes of a DDS run (see world_link.h).
+enum class RunMode { kLockstep, kRealtime };
+// "lockstep" or "realtime"; throws ConfigError otherwise.
+RunMode ParseRunMode(const std::string& text);
+const char* RunModeName(RunMode mode);
+
+struct RunNaming {
+  // Holds hexswarm_qos.yaml, fastdds_profiles.xml, cyclonedds.xml.
+  std::string qos_dir;
+  // < 0: the domain ids of hexswarm_qos.yaml; else base, base + 1, base + 2.
+  int domain_base = -1;
+  // Empty: the partition names of hexswarm_qos.yaml; else "<run>" and
+  // "<run>_zone_", so that runs on the same domains never hear each other.
+  std::string run_name;
+};
+
+// The environment variable that names the qos_profiles directory.
+inline constexpr char kQosDirEnvVar[] = "HEXSWARM_QOS_DIR";
+// $HEXSWARM_QOS_DIR if set, else the source tree's qos_profiles/.
+std::string DefaultQosDir();
+
+// A domain base (a multiple of 3, base + 2 < 230) derived from a number, e.g.
+// a process id, so that parallel runs don't collide.
+int DomainBaseFor(int number);
+
+// Throws ConfigError for a bad domain base, TransportError/ConfigError for
+// unreadable files.
+DdsEndpointConfig MakeRunConfig(const RunNaming& naming, DroneId drone);
+
+}  // namespace hexswarm
+
+#endif  // HEXSWARM_NODE_RUN_CONFIG_H_

@@ -1,0 +1,110 @@
+// drone_agent: one drone of a hexswarm run as its own DDS process. The
+// scenario flags are those of `ground_world run`, so that the agent rebuilds
+// the same grid and parameters; the world (`ground_world world` or
+// `ground_world launch`) tells it where it is each step.
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "hexswarm/core/errors.h"
+#include "hexswarm/core/grid.h"
+#include "hexswarm/node/agent_node.h"
+#include "hexswarm/node/run_config.h"
+#include "hexswarm/transport/transport_factory.h"
+#include "scenario_flags.h"
+
+namespace {
+
+std::atomic<bool> g_stop{false};  // lock-free: set from the signal handler
+std::atomic<int> g_signal{0};
+
+void OnSignal(int signo) {
+  g_signal.store(signo);
+  g_stop.store(true);
+}
+
+struct AgentFlags {
+  hexswarm::cli::ScenarioFlags scenario;
+  std::string dds;
+  int id = -1;
+  std::string mode = "lockstep";
+  hexswarm::RunNaming naming;
+  bool verbose = false;
+};
+
+int RunAgent(const AgentFlags& flags) {
+  const hexswarm::Scenario scenario = hexswarm::cli::LoadFromFlags(flags.scenario);
+  if (flags.id < 0 || flags.id >= scenario.drones) {
+    throw hexswarm::ConfigError("id", std::to_string(flags.id),
+                                "0 to " + std::to_string(scenario.drones - 1));
+  }
+  hexswarm::AgentNodeOptions options;
+  options.mode = hexswarm::ParseRunMode(flags.mode);
+  std::string vendor;
+  try {
+    vendor = hexswarm::ResolveVendor(flags.dds);
+  } catch (const hexswarm::TransportError& e) {
+    throw hexswarm::ConfigError("dds", "'" + flags.dds + "'", e.what());
+  }
+  const hexswarm::DdsEndpointConfig config = hexswarm::MakeRunConfig(flags.naming, flags.id);
+  const hexswarm::Grid grid(scenario.grid);
+  auto transport = hexswarm::CreateSwarmTransport(vendor, config);
+  auto link = hexswarm::CreateAgentWorldLink(vendor, config);
+  hexswarm::AgentNode node(grid, scenario.agent, flags.id, scenario.drones, scenario.seed,
+                           transport.get(), link.get(), options, &std::cerr);
+  const hexswarm::AgentNodeResult r = node.Run(g_stop);
+  if (flags.verbose || r.dropped() > 0 || r.gather_timeouts > 0) {
+    std::cerr << "drone_agent " << flags.id << " (" << vendor << "): " << r.steps
+              << " steps, dropped " << r.dropped() << " (bad_cell " << r.drops.bad_cell
+              << ", bad_sender " << r.drops.bad_sender << ", stale " << r.drops.stale
+              << ", oversize " << r.drops.oversize << ", bad_step " << r.bad_step
+              << "), gather timeouts " << r.gather_timeouts << "\n";
+  }
+  switch (r.end) {
+    case hexswarm::AgentNodeResult::End::kRunOver: return 0;
+    case hexswarm::AgentNodeResult::End::kTimeout: return 1;
+    case hexswarm::AgentNodeResult::End::kStopped: break;
+  }
+  return 128 + g_signal.load();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hexswarm drone_agent: one drone over DDS (Fast DDS or Cyclone DDS)"};
+  AgentFlags flags;
+  flags.naming.qos_dir = hexswarm::DefaultQosDir();
+  app.add_option("--dds", flags.dds, "fastdds or cyclonedds (default: $HEXSWARM_DDS)");
+  app.add_option("--id", flags.id, "this drone's id, 0 to drones - 1")->required();
+  app.add_option("--mode", flags.mode, "lockstep or realtime");
+  app.add_option("--domain-base", flags.naming.domain_base,
+                 "domain ids base, base+1, base+2 (default: those of hexswarm_qos.yaml)");
+  app.add_option("--run-name", flags.naming.run_name,
+                 "partition names of this run (default: those of hexswarm_qos.yaml)");
+  app.add_option("--qos-dir", flags.naming.qos_dir, "the qos_profiles directory");
+  app.add_flag("--verbose", flags.verbose, "print the drop counts at the end");
+  hexswarm::cli::AddScenarioFlags(&app, &flags.scenario);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  std::signal(SIGTERM, OnSignal);
+  std::signal(SIGINT, OnSignal);
+  try {
+    return RunAgent(flags);
+  } catch (const hexswarm::ConfigError& e) {
+    std::cerr << "drone_agent: " << e.what() << "\n";
+    return 2;
+  } catch (const hexswarm::Error& e) {
+    std::cerr << "drone_agent: " << e.what() << "\n";
+    return 1;
+  }
+}

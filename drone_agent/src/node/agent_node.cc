@@ -1,0 +1,127 @@
+#include "hexswarm/node/agent_node.h"
+
+#include <ostream>
+#include <thread>
+
+namespace hexswarm {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
+
+// How long one wait may block before `stop` is looked at again.
+constexpr milliseconds kSlice{100};
+
+}  // namespace
+
+AgentNode::AgentNode(const Grid& grid, const AgentParams& params, DroneId id, int num_drones,
+                     std::uint64_t seed, SwarmTransport* transport, AgentWorldLink* link,
+                     AgentNodeOptions options, std::ostream* log)
+    : zones_(grid, params.radius),
+      agent_(grid, params, id, num_drones, seed),
+      id_(id),
+      transport_(transport),
+      link_(link),
+      options_(options),
+      log_(log),
+      gatherer_(id, options.mode == RunMode::kLockstep) {}
+
+void AgentNode::Beat(Step step, AgentState state, bool force) {
+  const auto now = Clock::now();
+  if (!force && now - last_beat_ < options_.heartbeat_period) return;
+  last_beat_ = now;
+  link_->PublishHeartbeat(Heartbeat{id_, step, state});
+}
+
+AgentNodeResult AgentNode::Run(const std::atomic<bool>& stop) {
+  Step next = 0;
+  auto deadline = Clock::now() + options_.start_timeout;
+  Beat(0, AgentState::kReady, true);
+  while (!stop.load()) {
+    std::optional<Tick> tick = link_->WaitForTick(next, kSlice);
+    if (!tick) {
+      Beat(next, next == 0 ? AgentState::kReady : AgentState::kRunning, false);
+      if (Clock::now() >= deadline) {
+        if (log_) *log_ << "drone_agent " << id_ << ": no tick for step " << next << "\n";
+        result_.end = AgentNodeResult::End::kTimeout;
+        return result_;
+      }
+      continue;
+    }
+    if (options_.mode == RunMode::kRealtime) {  // act on the newest tick only
+      while (auto newer = link_->WaitForTick(tick->step + 1, milliseconds(0))) tick = newer;
+    }
+    if (tick->step == kRunOverStep) {
+      Beat(next, AgentState::kDone, true);
+      result_.end = AgentNodeResult::End::kRunOver;
+      return result_;
+    }
+    std::optional<Observation> obs;
+    while (!obs && !stop.load() && Clock::now() < deadline + options_.tick_timeout) {
+      obs = link_->WaitForObservation(tick->step, kSlice);
+    }
+    if (!obs) break;
+    if (!StepOnce(*tick, *obs, stop)) break;
+    next = tick->step + 1;
+    deadline = Clock::now() + options_.tick_timeout;
+  }
+  result_.end = AgentNodeResult::End::kStopped;
+  return result_;
+}
+
+void AgentNode::Gather(const std::atomic<bool>& stop) {
+  const auto deadline = Clock::now() + options_.gather_timeout;
+  for (;;) {
+    gatherer_.AddDeltas(transport_->TakeMapDeltas());
+    gatherer_.AddIntents(transport_->TakeIntents());
+    if (options_.mode == RunMode::kRealtime || gatherer_.Complete() || stop.load()) return;
+    if (Clock::now() >= deadline) {
+      ++result_.gather_timeouts;
+      if (log_) *log_ << "drone_agent " << id_ << ": gather timeout, missing " << gatherer_.Missing() << "\n";
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+  }
+}
+
+bool AgentNode::StepOnce(const Tick& tick, const Observation& obs, const std::atomic<bool>& stop) {
+  if (!hood_set_) {  // the first step: nothing was published before it
+    hood_ = zones_.NeighbourhoodOf(obs.position);
+    transport_->SetNeighbourhood(hood_);
+    hood_set_ = true;
+  }
+  gatherer_.Begin(tick, hood_);
+  Gather(stop);
+  if (stop.load()) return false;
+  const Inbox& inbox = gatherer_.Finish();
+  const std::int32_t zone = zones_.ZoneOf(obs.position);
+  if (zone != hood_.own_zone) {
+    hood_ = zones_.NeighbourhoodOf(obs.position);
+    transport_->SetNeighbourhood(hood_);
+  }
+  StepOutput out = agent_.Act(obs, inbox);
+  MoveReport report;
+  report.move = out.move;
+  report.sent = SentCount{id_, hood_.own_zone, 0, 0, 0, 0};
+  if (out.delta) {
+    report.sent.deltas = 1;
+    report.sent.delta_sequence = out.delta->sequence;
+    report.delta_bytes = static_cast<std::uint32_t>(WireSize(*out.delta));
+    transport_->PublishMapDelta(*out.delta);
+  }
+  if (out.intent) {
+    report.sent.intents = 1;
+    report.sent.intent_sequence = out.intent->sequence;
+    report.intent_bytes = static_cast<std::uint32_t>(WireSize(*out.intent));
+    transport_->PublishIntent(*out.intent);
+  }
+  result_.drops = agent_.drops();
+  result_.bad_step = gatherer_.bad_step();
+  report.dropped = result_.dropped();
+  link_->PublishMove(report);
+  ++result_.steps;
+  Beat(tick.step, AgentState::kRunning, false);
+  return true;
+}
+
+}  // namespace hexswarm

@@ -1,0 +1,58 @@
+#include "hexswarm/node/run_config.h"
+
+#include <cstdlib>
+
+#include "hexswarm/core/errors.h"
+#include "hexswarm/transport/qos_loader.h"
+
+namespace hexswarm {
+namespace {
+
+constexpr int kMaxDomainId = 229;  // RTPS port mapping, both vendors
+
+}  // namespace
+
+RunMode ParseRunMode(const std::string& text) {
+  if (text == "lockstep") return RunMode::kLockstep;
+  if (text == "realtime") return RunMode::kRealtime;
+  throw ConfigError("mode", "'" + text + "'", "lockstep or realtime");
+}
+
+const char* RunModeName(RunMode mode) {
+  return mode == RunMode::kLockstep ? "lockstep" : "realtime";
+}
+
+std::string DefaultQosDir() {
+  const char* env = std::getenv(kQosDirEnvVar);
+  if (env != nullptr && *env != '\0') return env;
+  return HEXSWARM_SOURCE_QOS_DIR;
+}
+
+int DomainBaseFor(int number) {
+  constexpr int kSlots = (kMaxDomainId + 1) / 3;  // 76 slots of three ids
+  const int n = number < 0 ? -number : number;
+  return 3 * (n % kSlots);
+}
+
+DdsEndpointConfig MakeRunConfig(const RunNaming& naming, DroneId drone) {
+  DdsEndpointConfig config;
+  config.drone = drone;
+  config.qos = LoadQosProfiles(naming.qos_dir + "/hexswarm_qos.yaml");
+  if (naming.domain_base >= 0) {
+    if (naming.domain_base + 2 > kMaxDomainId) {
+      throw ConfigError("domain-base", std::to_string(naming.domain_base),
+                        "0 to " + std::to_string(kMaxDomainId - 2));
+    }
+    config.qos.domains =
+        DomainIds{naming.domain_base, naming.domain_base + 1, naming.domain_base + 2};
+  }
+  if (!naming.run_name.empty()) {
+    config.qos.partitions.global = naming.run_name;
+    config.qos.partitions.zone_prefix = naming.run_name + "_zone_";
+  }
+  config.fastdds_profiles_file = naming.qos_dir + "/fastdds_profiles.xml";
+  config.cyclonedds_config_file = naming.qos_dir + "/cyclonedds.xml";
+  return config;
+}
+
+}  // namespace hexswarm

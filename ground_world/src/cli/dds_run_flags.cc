@@ -1,0 +1,94 @@
+#include "dds_run_flags.h"
+
+#include <algorithm>
+#include <csignal>
+#include <iomanip>
+#include <iostream>
+#include <numeric>
+#include <vector>
+
+#include "hexswarm/core/errors.h"
+#include "hexswarm/transport/transport_factory.h"
+#include "hexswarm/world/metrics_report.h"
+
+namespace hexswarm::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
+
+void OnSignal(int signo) {
+  g_signal.store(signo);
+  g_stop.store(true);
+}
+
+double Percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5);
+  return v[std::min(i, v.size() - 1)];
+}
+
+}  // namespace
+
+void AddDdsRunFlags(CLI::App* cmd, DdsRunFlags* flags, bool allow_mixed) {
+  flags->naming.qos_dir = DefaultQosDir();
+  cmd->add_option("--dds", flags->dds,
+                  allow_mixed ? "fastdds, cyclonedds or mixed (default: $HEXSWARM_DDS)"
+                              : "fastdds or cyclonedds (default: $HEXSWARM_DDS)");
+  cmd->add_option("--mode", flags->mode, "lockstep or realtime");
+  cmd->add_option("--rate", flags->rate_hz, "real time: ticks per second");
+  cmd->add_option("--domain-base", flags->naming.domain_base,
+                  "domain ids base, base+1, base+2");
+  cmd->add_option("--run-name", flags->naming.run_name, "partition names of this run");
+  cmd->add_option("--qos-dir", flags->naming.qos_dir, "the qos_profiles directory");
+  cmd->add_option("--timeout", flags->timeout_s, "give up after this many seconds (0: never)");
+  cmd->add_flag("--json", flags->json, "print the metrics as JSON");
+  cmd->add_flag("--bench", flags->bench, "print timings, traffic and memory to stderr");
+}
+
+WorldNodeOptions WorldOptionsFrom(const DdsRunFlags& flags) {
+  WorldNodeOptions o;
+  o.mode = ParseRunMode(flags.mode);
+  if (!(flags.rate_hz > 0 && flags.rate_hz <= 10000)) {
+    throw ConfigError("rate", std::to_string(flags.rate_hz), "0 < rate <= 10000 ticks/s");
+  }
+  o.rate_hz = flags.rate_hz;
+  return o;
+}
+
+std::string CheckedVendor(const std::string& name) {
+  try {
+    return ResolveVendor(name);
+  } catch (const TransportError& e) {
+    throw ConfigError("dds", "'" + name + "'", e.what());
+  }
+}
+
+const std::atomic<bool>& InstallStopHandlers() {
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  return g_stop;
+}
+
+int StopSignal() { return g_signal.load(); }
+
+void PrintRun(const DdsRunFlags& flags, const RunMetrics& m, const WorldNodeStats& s) {
+  std::cout << (flags.json ? MetricsToJson(m) + "\n" : MetricsSummary(m));
+  if (!flags.bench) return;
+  const double mean = s.step_ms.empty() ? 0
+                          : std::accumulate(s.step_ms.begin(), s.step_ms.end(), 0.0) /
+                                static_cast<double>(s.step_ms.size());
+  const double drone_steps = std::max(1.0, static_cast<double>(m.scenario.drones) * s.steps);
+  std::cerr << std::fixed << std::setprecision(2) << "bench: discovery " << s.discovery_s
+            << " s, " << s.steps << " steps in " << s.run_s << " s = "
+            << (s.run_s > 0 ? s.steps / s.run_s : 0) << " steps/s; step latency ms mean "
+            << mean << " p50 " << Percentile(s.step_ms, 0.5) << " p99 "
+            << Percentile(s.step_ms, 0.99) << " max " << Percentile(s.step_ms, 1.0)
+            << "\nbench: bytes per drone per step: short range "
+            << static_cast<double>(m.traffic.short_range_bytes) / drone_steps << ", long range "
+            << static_cast<double>(m.traffic.long_range_bytes) / drone_steps << "; late moves " << s.late_moves
+            << ", stray messages " << s.stray_messages << "\n";
+}
+
+}  // namespace hexswarm::cli

@@ -1,0 +1,43 @@
+// The flags of the commands that run the world over DDS (world, launch):
+// vendor, mode, tick rate, run naming, output. One place for their parsing.
+#ifndef HEXSWARM_GROUND_WORLD_CLI_DDS_RUN_FLAGS_H_
+#define HEXSWARM_GROUND_WORLD_CLI_DDS_RUN_FLAGS_H_
+
+#include <atomic>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "dds_world/world_node.h"
+#include "hexswarm/node/run_config.h"
+#include "hexswarm/world/run_metrics.h"
+
+namespace hexswarm::cli {
+
+struct DdsRunFlags {
+  std::string dds;
+  std::string mode = "lockstep";
+  double rate_hz = 20.0;
+  RunNaming naming;
+  bool json = false;
+  bool bench = false;
+  int timeout_s = 0;  // 0: the world's own timeouts only
+};
+
+void AddDdsRunFlags(CLI::App* cmd, DdsRunFlags* flags, bool allow_mixed);
+// Throws ConfigError for a bad mode or rate.
+WorldNodeOptions WorldOptionsFrom(const DdsRunFlags& flags);
+// A vendor name for one participant; throws ConfigError (exit 2) if the vendor
+// was not built or is unknown (never a fallback).
+std::string CheckedVendor(const std::string& name);
+
+// SIGINT / SIGTERM set the returned flag (handlers installed once per call).
+const std::atomic<bool>& InstallStopHandlers();
+int StopSignal();
+
+// Prints the metrics like `ground_world run` (and the bench figures to stderr).
+void PrintRun(const DdsRunFlags& flags, const RunMetrics& metrics, const WorldNodeStats& stats);
+
+}  // namespace hexswarm::cli
+
+#endif  // HEXSWARM_GROUND_WORLD_CLI_DDS_RUN_FLAGS_H_

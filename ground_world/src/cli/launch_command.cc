@@ -1,0 +1,149 @@
+#include "launch_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dds_run_flags.h"
+#include "dds_world/agent_processes.h"
+#include "dds_world/world_node.h"
+#include "hexswarm/core/errors.h"
+#include "hexswarm/transport/transport_factory.h"
+#include "scenario_flags.h"
+
+namespace hexswarm::cli {
+namespace {
+
+// In a mixed fleet the world is on Fast DDS; agents alternate, even ids on
+// Fast DDS and odd ids on Cyclone DDS.
+constexpr char kMixed[] = "mixed";
+constexpr char kMixedWorldVendor[] = "fastdds";
+
+struct LaunchOptions {
+  ScenarioFlags scenario;
+  DdsRunFlags dds;
+  int agents = 0;
+  std::string agent_bin;
+};
+
+std::string AgentVendor(const std::string& fleet, int id) {
+  if (fleet != kMixed) return fleet;
+  return id % 2 == 0 ? "fastdds" : "cyclonedds";
+}
+
+std::vector<std::string> AgentArgs(const LaunchOptions& o, const std::string& bin,
+                                   const std::string& vendor, int id, const RunNaming& naming) {
+  std::vector<std::string> a{bin,          "--dds",         vendor,
+                             "--id",       std::to_string(id), "--mode",
+                             o.dds.mode,   "--domain-base", std::to_string(naming.domain_base),
+                             "--run-name", naming.run_name, "--qos-dir",
+                             naming.qos_dir};
+  if (!o.scenario.config.empty()) {
+    a.push_back("--config");
+    a.push_back(o.scenario.config);
+  }
+  for (const auto& [key, value] : o.scenario.values) {
+    a.push_back("--set");
+    a.push_back(key + "=" + value);
+  }
+  for (const std::string& kv : o.scenario.sets) {
+    a.push_back("--set");
+    a.push_back(kv);
+  }
+  return a;
+}
+
+int Launch(LaunchOptions options) {
+  if (options.agents > 0) {
+    const auto it = options.scenario.values.find("drones");
+    if (it != options.scenario.values.end() && it->second != std::to_string(options.agents)) {
+      throw ConfigError("agents", std::to_string(options.agents),
+                        "the same number as --drones (" + it->second + ")");
+    }
+    options.scenario.values["drones"] = std::to_string(options.agents);
+  }
+  const Scenario scenario = LoadFromFlags(options.scenario);
+  const WorldNodeOptions world_options = WorldOptionsFrom(options.dds);
+  std::string fleet = options.dds.dds;
+  std::string world_vendor;
+  if (fleet == kMixed) {
+    CheckedVendor("fastdds");
+    CheckedVendor("cyclonedds");
+    world_vendor = kMixedWorldVendor;
+  } else {
+    fleet = world_vendor = CheckedVendor(fleet);
+  }
+  const std::string bin = FindDroneAgent(options.agent_bin);
+  RunNaming naming = options.dds.naming;
+  if (naming.domain_base < 0) naming.domain_base = DomainBaseFor(static_cast<int>(getpid()));
+  if (naming.run_name.empty()) naming.run_name = "hx" + std::to_string(getpid());
+
+  const auto& stop = InstallStopHandlers();
+  auto link = CreateWorldAgentLink(world_vendor, MakeRunConfig(naming, -1));
+  WorldNode world(scenario, link.get(), world_options);
+  AgentProcesses agents;  // torn down on every way out of this scope
+  for (int id = 0; id < scenario.drones; ++id) {
+    agents.Start(AgentArgs(options, bin, AgentVendor(fleet, id), id, naming));
+  }
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::seconds(options.dds.timeout_s);
+  std::string failure;
+  std::vector<long> rss;
+  const auto should_stop = [&] {
+    if (failure.empty()) failure = agents.PollFailure();
+    return stop.load() || !failure.empty() ||
+           (options.dds.timeout_s > 0 && std::chrono::steady_clock::now() > deadline);
+  };
+  const auto before_end = [&] {
+    for (const pid_t pid : agents.pids()) rss.push_back(ResidentKb(pid));
+  };
+  RunMetrics metrics;
+  try {
+    metrics = world.Run(should_stop, before_end);
+  } catch (const TransportError& e) {
+    agents.Shutdown(std::chrono::milliseconds(0), std::chrono::milliseconds(2000));
+    if (stop.load()) {
+      std::cerr << "ground_world: interrupted; agents stopped\n";
+      return 128 + StopSignal();
+    }
+    throw TransportError(failure.empty() ? std::string(e.what()) : e.what() + ("; " + failure));
+  }
+  const int signalled = agents.Shutdown(std::chrono::milliseconds(5000),
+                                        std::chrono::milliseconds(2000));
+  PrintRun(options.dds, metrics, world.stats());
+  if (options.dds.bench && !rss.empty()) {
+    long max_kb = 0;
+    long sum_kb = 0;
+    for (const long kb : rss) {
+      max_kb = std::max(max_kb, kb);
+      sum_kb += kb;
+    }
+    std::cerr << "bench: agent VmRSS kB mean " << sum_kb / static_cast<long>(rss.size())
+              << " max " << max_kb << " (" << rss.size() << " agents); world VmRSS kB "
+              << ResidentKb(getpid()) << "\n";
+  }
+  if (signalled > 0) {
+    std::cerr << "ground_world: " << signalled << " agents had to be signalled at the end\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command MakeLaunchCommand(CLI::App* parent) {
+  auto options = std::make_shared<LaunchOptions>();
+  CLI::App* cmd = parent->add_subcommand(
+      "launch", "Run the world and N drone_agent processes over DDS on this machine");
+  AddScenarioFlags(cmd, &options->scenario);
+  AddDdsRunFlags(cmd, &options->dds, true);
+  cmd->add_option("--agents", options->agents, "number of agent processes (= --drones)");
+  cmd->add_option("--agent-bin", options->agent_bin,
+                  "the drone_agent binary (default: $HEXSWARM_DRONE_AGENT, or beside ground_world)");
+  return {cmd, [options] { return Launch(*options); }};
+}
+
+}  // namespace hexswarm::cli

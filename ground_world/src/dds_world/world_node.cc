@@ -1,0 +1,174 @@
+#include "dds_world/world_node.h"
+
+#include <algorithm>
+#include <string>
+#include <thread>
+
+#include "hexswarm/core/errors.h"
+#include "hexswarm/world/scenario.h"
+
+namespace hexswarm {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
+
+constexpr milliseconds kSlice{100};
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+}  // namespace
+
+WorldNode::WorldNode(const Scenario& scenario, WorldAgentLink* link, WorldNodeOptions options)
+    : scenario_(scenario), grid_(scenario.grid), link_(link), options_(options) {
+  world_ = std::make_unique<World>(grid_, scenario_.obstacles, scenario_.seed);
+  const int n = scenario_.drones;
+  run_ = std::make_unique<WorldRun>(*world_, world_->PlaceDrones(n, scenario_.seed));
+  max_steps_ = scenario_.max_steps > 0 ? scenario_.max_steps
+                                       : DefaultMaxSteps(world_->free_cells(), n);
+  links_ = std::make_unique<LinkFailures>(n, scenario_.mtbf, scenario_.mttr, scenario_.seed);
+  moves_.resize(n);
+  moved_.assign(n, 0);
+  accounted_.assign(n, -1);
+  dropped_.assign(n, 0);
+  for (DroneId d = 0; d < n; ++d) sent_.push_back(SentCount{d, 0, 0, 0, 0, 0});
+}
+
+WorldNode::~WorldNode() = default;
+
+void WorldNode::WaitForAgents(const std::function<bool()>& should_stop) {
+  const int n = run_->num_drones();
+  std::vector<char> heard(n, 0);
+  int count = 0;
+  const auto start = Clock::now();
+  while (count < n) {
+    if (should_stop()) throw TransportError("world: stopped while waiting for agents");
+    if (Clock::now() - start > options_.start_timeout) {
+      throw TransportError("world: heard " + std::to_string(count) + " of " +
+                           std::to_string(n) + " agents within " +
+                           std::to_string(options_.start_timeout.count()) + " ms");
+    }
+    for (const Heartbeat& h : link_->TakeHeartbeats()) {
+      if (h.drone < 0 || h.drone >= n) {
+        ++stats_.stray_messages;
+      } else if (!heard[h.drone]) {
+        heard[h.drone] = 1;
+        ++count;
+      }
+    }
+    if (count < n) std::this_thread::sleep_for(milliseconds(5));
+  }
+  stats_.discovery_s = Seconds(Clock::now() - start);
+}
+
+void WorldNode::Account(const MoveReport& r) {
+  const DroneId d = r.move.drone;
+  if (r.move.step <= accounted_[d]) return;  // a duplicate
+  accounted_[d] = r.move.step;
+  traffic_.short_range_messages += r.sent.deltas;
+  traffic_.short_range_bytes += r.delta_bytes;
+  traffic_.long_range_messages += r.sent.intents;
+  traffic_.long_range_bytes += r.intent_bytes;
+  dropped_[d] = std::max(dropped_[d], r.dropped);
+}
+
+void WorldNode::CollectMoves(Step step, const std::function<bool()>& should_stop) {
+  const int n = run_->num_drones();
+  std::fill(moved_.begin(), moved_.end(), 0);
+  int count = 0;
+  const bool lockstep = options_.mode == RunMode::kLockstep;
+  const auto start = Clock::now();
+  const auto deadline =
+      lockstep ? start + options_.move_timeout
+               : start + std::chrono::duration_cast<Clock::duration>(
+                             std::chrono::duration<double>(1.0 / options_.rate_hz));
+  while (count < n) {
+    if (should_stop()) throw TransportError("world: stopped at step " + std::to_string(step));
+    const auto now = Clock::now();
+    if (now >= deadline) {
+      if (!lockstep) break;
+      std::string missing;
+      for (DroneId d = 0; d < n; ++d) {
+        if (!moved_[d]) missing += " " + std::to_string(d);
+      }
+      throw TransportError("world: no move at step " + std::to_string(step) + " within " +
+                           std::to_string(options_.move_timeout.count()) +
+                           " ms from drones" + missing);
+    }
+    const auto wait = std::min<Clock::duration>(deadline - now, kSlice);
+    for (const MoveReport& r : link_->WaitForMoves(
+             std::chrono::duration_cast<milliseconds>(wait) + milliseconds(1))) {
+      const DroneId d = r.move.drone;
+      if (d < 0 || d >= n || r.sent.drone != d) {
+        ++stats_.stray_messages;
+        continue;
+      }
+      if (r.move.step > step) continue;  // cannot be genuine
+      Account(r);
+      if (r.move.step < step) {
+        ++stats_.late_moves;
+        continue;
+      }
+      if (moved_[d]) continue;
+      moved_[d] = 1;
+      ++count;
+      moves_[d] = r.move;
+      sent_[d] = r.sent;
+    }
+  }
+  for (DroneId d = 0; d < n; ++d) {
+    if (moved_[d]) continue;  // real time: no move is a stay
+    moves_[d] = Move{d, step, run_->position(d)};
+    sent_[d] = SentCount{d, sent_[d].zone, 0, 0, 0, 0};
+  }
+  if (!lockstep) {  // keep the tick rate
+    std::this_thread::sleep_until(deadline);
+  }
+}
+
+void WorldNode::EndRun() {
+  link_->PublishTick(Tick{options_.run_id, kRunOverStep, {}});
+  const int n = run_->num_drones();
+  std::vector<char> done(n, 0);
+  int count = 0;
+  const auto deadline = Clock::now() + options_.done_timeout;
+  while (count < n && Clock::now() < deadline) {
+    for (const Heartbeat& h : link_->TakeHeartbeats()) {
+      if (h.drone >= 0 && h.drone < n && h.state == AgentState::kDone && !done[h.drone]) {
+        done[h.drone] = 1;
+        ++count;
+      }
+    }
+    std::this_thread::sleep_for(milliseconds(5));
+  }
+}
+
+RunMetrics WorldNode::Run(const std::function<bool()>& should_stop,
+                          const std::function<void()>& before_end) {
+  WaitForAgents(should_stop);
+  const int n = run_->num_drones();
+  const auto start = Clock::now();
+  while (!run_->Finished() && run_->step() < max_steps_) {
+    const Step step = run_->step();
+    const std::vector<char>& up = links_->Advance();
+    for (DroneId d = 0; d < n; ++d) link_->PublishObservation(run_->Observe(d, up[d] != 0));
+    const auto tick_at = Clock::now();
+    link_->PublishTick(Tick{options_.run_id, step, sent_});
+    CollectMoves(step, should_stop);
+    stats_.step_ms.push_back(
+        std::chrono::duration<double, std::milli>(Clock::now() - tick_at).count());
+    run_->ApplyMoves(moves_);
+  }
+  stats_.run_s = Seconds(Clock::now() - start);
+  stats_.steps = run_->step();
+  if (before_end) before_end();
+  EndRun();
+  RunMetrics m = Summarize(scenario_, max_steps_, *world_, *run_);
+  m.traffic = traffic_;
+  for (const std::uint64_t d : dropped_) m.traffic.dropped_messages += d;
+  m.link_failures = links_->failures();
+  m.link_down_steps = links_->down_steps();
+  return m;
+}
+
+}  // namespace hexswarm
