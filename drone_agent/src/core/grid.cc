@@ -140,6 +140,15 @@ void Grid::BuildSubareas() {
       subarea_cells_[it->second].push_back(c);
     }
   }
+  for (const auto& cells : subarea_cells_) {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (CellIndex c : cells) centre += centre_[c];
+    centre /= static_cast<double>(cells.size());
+    double radius = 0;
+    for (CellIndex c : cells) radius = std::max(radius, (centre_[c] - centre).norm());
+    subarea_centre_.push_back(centre);
+    subarea_radius_.push_back(radius);
+  }
 }
 
 bool Grid::AreMoveNeighbours(CellIndex a, CellIndex b) const {

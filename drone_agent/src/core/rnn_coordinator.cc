@@ -112,7 +112,26 @@ Decision RnnCoordinator::Decide(const CoordinationInput& in) {
     }
   }
 
-  const double min_penalty = *std::min_element(penalty_.begin(), penalty_.end());
+  // Lower bounds for the early exit: a cell of subarea j is at least lb_j
+  // away in a straight line (so g >= lb_j and h >= lb_j), hence it costs at
+  // least max(g, lb_j) + lb_j + penalty_j. Subareas with nothing open are
+  // left out.
+  const Eigen::Vector2d here = grid_->Centre(in.position);
+  bounds_.clear();
+  for (SubareaId j = 0; j < grid_->num_subareas(); ++j) {
+    if (map.OpenCells(j) == 0) continue;
+    const double lb = std::max(
+        0.0, (grid_->SubareaCentre(j) - here).norm() - grid_->SubareaRadius(j));
+    bounds_.push_back({lb, lb + penalty_[j], j});
+  }
+  const auto cheapest_possible = [&](int g, bool own_only) {
+    double m = std::numeric_limits<double>::infinity();
+    for (const auto& b : bounds_) {
+      if (own_only && b.subarea != target_) continue;
+      m = std::min(m, std::max<double>(g, b.lb) + b.lb_plus_penalty);
+    }
+    return m;
+  };
   const double inf = std::numeric_limits<double>::infinity();
   double best = inf;
   CellIndex best_cell = kNoCell;
@@ -120,15 +139,18 @@ Decision RnnCoordinator::Decide(const CoordinationInput& in) {
   CellIndex best_own_cell = kNoCell;
   const bool delay = params_.decision_delay && target_ != kNoSubarea &&
                      map.OpenCells(target_) > 0;
+  int level = -1;
   planner.Bfs(map, in.position, [&](CellIndex c, int g) {
-    // Every cell still to come costs at least g + its subarea's penalty.
-    if (g + min_penalty >= best &&
-        (!delay || g + penalty_[target_] >= best_own)) {
-      return false;
+    if (g != level) {  // a new BFS level: can anything farther still win?
+      level = g;
+      if (cheapest_possible(g, false) >= best &&
+          (!delay || cheapest_possible(g, true) >= best_own)) {
+        return false;
+      }
     }
     if (!map.Open(c)) return true;
     const SubareaId s = grid_->SubareaOf(c);
-    const double cost = g + grid_->Euclidean(in.position, c) + penalty_[s];
+    const double cost = g + (grid_->Centre(c) - here).norm() + penalty_[s];
     if (cost < best) {
       best = cost;
       best_cell = c;

@@ -109,6 +109,10 @@ class Grid {
   const std::vector<CellIndex>& SubareaCells(SubareaId s) const {
     return subarea_cells_[s];
   }
+  // A circle holding every cell centre of the subarea: any path from a point
+  // p into it is at least |p - centre| - radius long.
+  const Eigen::Vector2d& SubareaCentre(SubareaId s) const { return subarea_centre_[s]; }
+  double SubareaRadius(SubareaId s) const { return subarea_radius_[s]; }
 
  private:
   void BuildSquare();
@@ -123,6 +127,8 @@ class Grid {
   std::vector<Eigen::Vector2d> centre_;
   std::vector<SubareaId> subarea_of_;
   std::vector<std::vector<CellIndex>> subarea_cells_;
+  std::vector<Eigen::Vector2d> subarea_centre_;
+  std::vector<double> subarea_radius_;
 };
 
 }  // namespace hexswarm

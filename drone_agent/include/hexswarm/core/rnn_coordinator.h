@@ -58,6 +58,12 @@ class RnnCoordinator final : public Coordinator {
   std::vector<int> reported_open_;
   std::vector<double> penalty_;
   std::vector<char> assigned_;
+  struct Bound {
+    double lb;
+    double lb_plus_penalty;
+    SubareaId subarea;
+  };
+  std::vector<Bound> bounds_;
 };
 
 }  // namespace hexswarm
