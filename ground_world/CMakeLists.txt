@@ -65,3 +65,5 @@ add_executable(ground_world
 target_link_libraries(ground_world PRIVATE
   hexswarm::sim hexswarm::config hexswarm::scenario_flags hexswarm::dds_world
   hexswarm::transport_dds CLI11::CLI11 hexswarm::warnings)
+
+add_subdirectory(src/drill)  # ground_world drill: network-failure drills

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "command.h"
+#include "drill_command.h"
 #include "hexswarm/core/errors.h"
 #include "launch_command.h"
 #include "run_command.h"
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<hexswarm::cli::Command> commands;
   commands.push_back(hexswarm::cli::MakeRunCommand(&app));
+  commands.push_back(hexswarm::cli::MakeDrillCommand(&app));
   commands.push_back(hexswarm::cli::MakeWorldCommand(&app));
   commands.push_back(hexswarm::cli::MakeLaunchCommand(&app));
   try {

@@ -1,0 +1,34 @@
+# Network-failure drills: the drill format, the fault commands, the runner
+# (ground_world drill) and the probe that stands in for a swarm member.
+
+add_library(hexswarm_drill
+  drill_spec.cc
+  rtps_ports.cc
+  fault_commands.cc
+  child_process.cc
+  host_tool.cc
+  probe_analysis.cc
+  drill_runner.cc
+  drill_report.cc
+  drill_paths.cc
+)
+add_library(hexswarm::drill ALIAS hexswarm_drill)
+target_include_directories(hexswarm_drill PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
+target_link_libraries(hexswarm_drill
+  PUBLIC hexswarm::core nlohmann_json::nlohmann_json
+  PRIVATE hexswarm::qos yaml-cpp fmt::fmt hexswarm::warnings)
+
+add_executable(hexswarm_drill_probe probe_main.cc)
+target_link_libraries(hexswarm_drill_probe PRIVATE
+  hexswarm::transport_dds hexswarm::qos CLI11::CLI11 nlohmann_json::nlohmann_json hexswarm::warnings)
+
+get_filename_component(_hexswarm_source_dir ${CMAKE_CURRENT_SOURCE_DIR}/../../.. ABSOLUTE)
+set_property(SOURCE drill_paths.cc APPEND PROPERTY COMPILE_DEFINITIONS
+  HEXSWARM_DRILL_SOURCE_DIR="${_hexswarm_source_dir}"
+  HEXSWARM_DRILL_PROBE_PATH="$<TARGET_FILE:hexswarm_drill_probe>")
+
+# `ground_world drill`: the command's file and this library join the
+# executable defined in ground_world/CMakeLists.txt.
+target_sources(ground_world PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli/drill_command.cc)
+target_link_libraries(ground_world PRIVATE hexswarm::drill)

@@ -1,0 +1,21 @@
+// Where the drill runner finds its tools by default: the source tree and the
+// build tree it was built from (flags override each).
+#ifndef HEXSWARM_GROUND_WORLD_DRILL_DRILL_PATHS_H_
+#define HEXSWARM_GROUND_WORLD_DRILL_DRILL_PATHS_H_
+
+#include <string>
+
+namespace hexswarm::drill {
+
+struct DrillPaths {
+  std::string netns_tool;   // deploy/hosts/hexswarm-hosts
+  std::string podman_tool;  // deploy/podman/hexswarm-podman
+  std::string probe;        // hexswarm_drill_probe
+  std::string qos_file;     // qos_profiles/hexswarm_qos.yaml
+};
+
+DrillPaths DefaultDrillPaths();
+
+}  // namespace hexswarm::drill
+
+#endif  // HEXSWARM_GROUND_WORLD_DRILL_DRILL_PATHS_H_

@@ -1,0 +1,67 @@
+#include "drill_report.h"
+
+#include <fmt/format.h>
+
+namespace hexswarm::drill {
+namespace {
+
+double LostPercent(const KindLoss& loss) {
+  return loss.expected ? 100.0 * static_cast<double>(loss.lost()) / static_cast<double>(loss.expected) : 0.0;
+}
+
+}  // namespace
+
+nlohmann::json ResultToJson(const DrillResult& r) {
+  nlohmann::json messages = nlohmann::json::object();
+  for (const auto& [kind, loss] : r.messages) {
+    messages[kind] = {{"expected", loss.expected},
+                      {"received", loss.received},
+                      {"lost", loss.lost()},
+                      {"lost_percent", LostPercent(loss)}};
+  }
+  nlohmann::json faults = nlohmann::json::array();
+  for (const auto& f : r.faults) {
+    faults.push_back({{"index", f.index},
+                      {"kind", f.kind},
+                      {"hosts", f.hosts},
+                      {"at_s", f.at_s},
+                      {"until_s", f.until_s < 0 ? nlohmann::json(nullptr) : nlohmann::json(f.until_s)},
+                      {"applied", f.applied},
+                      {"healed", f.healed},
+                      {"recovered", f.recovery_ms.has_value()},
+                      {"recovery_ms", f.recovery_ms ? nlohmann::json(*f.recovery_ms) : nlohmann::json(nullptr)}});
+  }
+  return {{"drill", r.drill},     {"hosts", r.hosts},         {"dds", r.dds},
+          {"discovery", r.discovery}, {"workload", r.workload}, {"agents", r.agents},
+          {"vendors", r.vendors}, {"duration_s", r.duration_s}, {"run", r.run},
+          {"work_dir", r.work_dir}, {"completed", r.completed}, {"interrupted", r.interrupted},
+          {"error", r.error},     {"cleaned_up", r.cleaned_up}, {"messages", messages},
+          {"faults", faults},
+          // The probe workload explores nothing; the swarm workload fills these.
+          {"exploration", nullptr}};
+}
+
+std::string ResultTable(const DrillResult& r) {
+  std::string out = fmt::format("drill {} on {} hosts ({} discovery), dds {}, {} agents, {:.0f} s: {}\n",
+                                r.drill, r.hosts, r.discovery, r.dds, r.agents, r.duration_s,
+                                r.completed ? "completed" : (r.interrupted ? "INTERRUPTED" : "FAILED"));
+  if (!r.error.empty()) out += "error: " + r.error + "\n";
+  out += fmt::format("{:<12} {:>9} {:>9} {:>7} {:>7}\n", "messages", "expected", "received", "lost", "lost%");
+  for (const auto& [kind, loss] : r.messages) {
+    out += fmt::format("{:<12} {:>9} {:>9} {:>7} {:>6.2f}%\n", kind, loss.expected, loss.received, loss.lost(),
+                       LostPercent(loss));
+  }
+  out += fmt::format("{:<3} {:<13} {:<18} {:>6} {:>7} {:>14}\n", "#", "fault", "hosts", "at_s", "until_s",
+                     "recovery_ms");
+  for (const auto& f : r.faults) {
+    const std::string until = f.until_s < 0 ? "end" : fmt::format("{:.1f}", f.until_s);
+    const std::string recovery =
+        !f.healed ? "-" : (f.recovery_ms ? std::to_string(*f.recovery_ms) : "NOT RECOVERED");
+    out += fmt::format("{:<3} {:<13} {:<18} {:>6.1f} {:>7} {:>14}\n", f.index, f.kind, f.hosts.substr(0, 18),
+                       f.at_s, until, recovery);
+  }
+  out += fmt::format("cleaned up: {}\n", r.cleaned_up ? "yes" : "NO");
+  return out;
+}
+
+}  // namespace hexswarm::drill

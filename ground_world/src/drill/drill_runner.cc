@@ -1,0 +1,319 @@
+#include "drill_runner.h"
+
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "child_process.h"
+#include "fault_commands.h"
+#include "hexswarm/transport/qos_loader.h"
+#include "host_tool.h"
+#include "rtps_ports.h"
+
+namespace hexswarm::drill {
+namespace {
+
+std::int64_t WallMs() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+struct Event {
+  double t = 0;
+  int fault = 0;
+  bool undo = false;
+};
+
+// One host's bursty-loss chain: the state and when it next switches.
+struct BurstyState {
+  int fault = 0;
+  std::string host;
+  bool bad = false;
+  double next_switch_s = 0;
+};
+
+class Runner {
+ public:
+  Runner(const DrillSpec& spec, const DrillOptions& options, DrillResult* result)
+      : spec_(spec),
+        options_(options),
+        result_(result),
+        tool_(options.host_tool, options.run, options.work_dir),
+        rng_(options.seed) {
+    ids_ = LoadQosProfiles(options.qos_file).domains;
+    for (int d : {ids_.short_range, ids_.long_range, ids_.control}) DomainPorts(d);  // < 101
+    sigemptyset(&signals_);
+    sigaddset(&signals_, SIGINT);
+    sigaddset(&signals_, SIGTERM);
+    sigaddset(&signals_, SIGHUP);
+  }
+
+  void Run() {
+    sigset_t old;
+    pthread_sigmask(SIG_BLOCK, &signals_, &old);
+    try {
+      Play();
+    } catch (const std::exception& e) {
+      result_->error = e.what();
+    }
+    CleanUp();
+    pthread_sigmask(SIG_SETMASK, &old, nullptr);
+  }
+
+ private:
+  double Now() const { return static_cast<double>(WallMs() - epoch_ms_) / 1000.0; }
+
+  // Waits until drill time t; false if a signal came.
+  bool WaitUntil(double t) {
+    for (;;) {
+      const double left = t - Now();
+      if (left <= 0) return true;
+      timespec ts{static_cast<time_t>(left), static_cast<long>((left - static_cast<long>(left)) * 1e9)};
+      const int sig = sigtimedwait(&signals_, nullptr, &ts);
+      if (sig > 0) {
+        result_->interrupted = true;
+        result_->error = "interrupted by signal " + std::to_string(sig);
+        return false;
+      }
+      if (sig < 0 && errno != EAGAIN && errno != EINTR) return true;
+    }
+  }
+
+  void Play() {
+    std::vector<std::string> hosts = {"world"};
+    for (const auto& a : spec_.AgentHosts()) hosts.push_back(a);
+    mkdir((options_.work_dir + "/out").c_str(), 0755);
+    hosts_up_ = true;
+    tool_.Up(hosts, options_.discovery);
+
+    epoch_ms_ = WallMs();
+    for (int i = 0; i < spec_.agents; ++i) StartProbe(i);
+
+    std::vector<Event> events;
+    for (std::size_t i = 0; i < spec_.faults.size(); ++i) {
+      const auto& f = spec_.faults[i];
+      FaultResult fr;
+      fr.index = static_cast<int>(i);
+      fr.kind = ToString(f.kind);
+      for (const auto& h : AffectedHosts(f, spec_.AgentHosts())) fr.hosts += (fr.hosts.empty() ? "" : " ") + h;
+      fr.at_s = f.at_s;
+      fr.until_s = f.until_s;
+      result_->faults.push_back(fr);
+      if (options_.no_faults) continue;
+      events.push_back({f.at_s, fr.index, false});
+      if (f.until_s >= 0 && f.until_s < spec_.duration_s) events.push_back({f.until_s, fr.index, true});
+    }
+    std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) {
+      return a.t < b.t || (a.t == b.t && a.undo && !b.undo);
+    });
+
+    std::size_t next = 0;
+    for (;;) {
+      double t = spec_.duration_s;
+      if (next < events.size()) t = std::min(t, events[next].t);
+      for (const auto& b : bursty_) t = std::min(t, b.next_switch_s);
+      if (!WaitUntil(t)) return;
+      if (t >= spec_.duration_s) break;
+      while (next < events.size() && events[next].t <= Now()) {
+        const Event e = events[next++];
+        if (e.undo) {
+          Undo(e.fault);
+        } else {
+          Apply(e.fault);
+        }
+      }
+      SwitchBursty();
+    }
+    // The probes stop publishing at the end and drain for 1 s.
+    for (auto& [host, pid] : pids_) {
+      if (pid <= 0) continue;
+      const auto status = WaitChild(pid, std::chrono::seconds(20));
+      if (!status) KillChild(pid);
+      pid = 0;
+    }
+    result_->completed = true;
+  }
+
+  void StartProbe(int agent) {
+    const std::string host = "a" + std::to_string(agent);
+    const int incarnation = incarnations_[host]++;
+    const std::string vendor = AgentVendor(options_.dds, agent);
+    if (incarnation == 0) result_->vendors.push_back(vendor);
+    const std::string out = options_.work_dir + "/out/" + host + "." + std::to_string(incarnation) + ".jsonl";
+    outputs_.push_back(out);
+    const std::vector<std::string> argv = {
+        options_.probe, "--id", std::to_string(agent), "--dds", vendor, "--qos", options_.qos_file,
+        "--fastdds-xml", tool_.FastDdsXml(host), "--cyclonedds-xml", tool_.CycloneDdsXml(host),
+        "--epoch-ms", std::to_string(epoch_ms_),
+        "--end-ms", std::to_string(static_cast<std::int64_t>(spec_.duration_s * 1000)),
+        "--period-ms", std::to_string(spec_.period_ms),
+        // A restarted probe continues the numbering: no message is counted twice.
+        "--first-sequence", std::to_string(incarnation * 1000000), "--out", out};
+    pids_[host] = tool_.Start(host, argv, options_.work_dir + "/" + host + ".log");
+  }
+
+  void RunAll(const std::vector<HostCommand>& commands) {
+    for (const auto& c : commands) {
+      const int rc = tool_.InNetns(c);
+      if (rc != 0) {
+        throw Error("drill: on host " + c.host + ", '" + ShellQuote(c.argv) + "' failed (exit " +
+                    std::to_string(rc) + "); input:\n" + c.input + "see " + tool_.log_path());
+      }
+    }
+  }
+
+  double Exponential(double mean) { return std::exponential_distribution<double>(1.0 / mean)(rng_); }
+
+  void Apply(int index) {
+    const Fault& f = spec_.faults[index];
+    FaultResult& fr = result_->faults[index];
+    fr.applied = true;
+    if (f.kind == FaultKind::kKill) {
+      for (const auto& h : f.hosts) {
+        tool_.Kill(h);
+        if (pids_[h] > 0) {
+          if (!WaitChild(pids_[h], std::chrono::seconds(5))) KillChild(pids_[h]);
+          pids_[h] = 0;
+        }
+      }
+      return;
+    }
+    if (f.kind == FaultKind::kRestartWorld) {
+      throw Error("drill: restart_world needs the swarm workload (the probe workload has no world)");
+    }
+    active_.push_back(index);
+    RunAll(ApplyCommands(f, index, tool_.Hosts(), spec_.AgentHosts(), ids_));
+    if (f.kind == FaultKind::kBurstyLoss) {
+      for (const auto& h : AffectedHosts(f, spec_.AgentHosts())) {
+        bursty_.push_back({index, h, false, Now() + Exponential(f.mean_good_s)});
+      }
+    }
+  }
+
+  void Undo(int index) {
+    const Fault& f = spec_.faults[index];
+    FaultResult& fr = result_->faults[index];
+    fr.healed = true;
+    heal_ms_[index] = WallMs() - epoch_ms_;
+    if (f.kind == FaultKind::kKill) {
+      for (const auto& h : f.hosts) StartProbe(std::stoi(h.substr(1)));
+      return;
+    }
+    bursty_.erase(std::remove_if(bursty_.begin(), bursty_.end(),
+                                 [&](const BurstyState& b) { return b.fault == index; }),
+                  bursty_.end());
+    active_.erase(std::remove(active_.begin(), active_.end(), index), active_.end());
+    RunAll(UndoCommands(f, index, tool_.Hosts(), spec_.AgentHosts()));
+  }
+
+  void SwitchBursty() {
+    for (auto& b : bursty_) {
+      if (b.next_switch_s > Now()) continue;
+      const Fault& f = spec_.faults[b.fault];
+      b.bad = !b.bad;
+      b.next_switch_s = Now() + Exponential(b.bad ? f.mean_bad_s : f.mean_good_s);
+      RunAll({BurstyStateCommand(f, b.fault, b.host, b.bad, ids_)});
+    }
+  }
+
+  void CleanUp() {
+    for (auto& [host, pid] : pids_) {
+      if (pid > 0) {
+        tool_.Kill(host);
+        KillChild(pid);
+        pid = 0;
+      }
+    }
+    // Undo in reverse order; keep going whatever fails (the hosts go anyway).
+    for (auto it = active_.rbegin(); it != active_.rend(); ++it) {
+      for (const auto& c : UndoCommands(spec_.faults[*it], *it, tool_.Hosts(), spec_.AgentHosts())) {
+        try {
+          tool_.InNetns(c);
+        } catch (const std::exception&) {
+        }
+      }
+    }
+    active_.clear();
+    if (hosts_up_) tool_.Down();
+    result_->cleaned_up = true;
+    Analyse();
+  }
+
+  void Analyse() {
+    std::vector<ProbeIncarnation> probes;
+    for (const auto& path : outputs_) {
+      std::ifstream file(path);
+      if (!file) continue;
+      std::stringstream text;
+      text << file.rdbuf();
+      try {
+        probes.push_back(ParseProbeOutput(text.str()));
+      } catch (const Error& e) {
+        if (result_->error.empty()) result_->error = e.what();
+      }
+    }
+    result_->messages = ComputeLoss(probes, options_.warmup_ms);
+    for (auto& fr : result_->faults) {
+      const auto heal = heal_ms_.find(fr.index);
+      if (heal != heal_ms_.end()) fr.recovery_ms = RecoveryMs(probes, heal->second);
+    }
+  }
+
+  const DrillSpec& spec_;
+  const DrillOptions& options_;
+  DrillResult* result_;
+  HostTool tool_;
+  DomainIds ids_;
+  std::mt19937_64 rng_;
+  sigset_t signals_;
+  bool hosts_up_ = false;
+  std::int64_t epoch_ms_ = 0;
+  std::map<std::string, pid_t> pids_;
+  std::map<std::string, int> incarnations_;
+  std::vector<std::string> outputs_;
+  std::vector<int> active_;
+  std::vector<BurstyState> bursty_;
+  std::map<int, std::int64_t> heal_ms_;
+};
+
+}  // namespace
+
+std::string AgentVendor(const std::string& dds, int agent) {
+  if (dds == "mixed") return agent % 2 == 0 ? "fastdds" : "cyclonedds";
+  return dds;
+}
+
+DrillResult RunDrill(const DrillSpec& spec, const DrillOptions& options) {
+  if (spec.workload == "swarm") {
+    throw Error("drill: workload 'swarm' needs the drone_agent binary and `ground_world world` (issue 4), "
+                "which this build does not have yet; use workload: probe");
+  }
+  for (const auto& f : spec.faults) {
+    if (f.kind == FaultKind::kRestartWorld) {
+      throw ConfigError("restart_world", "(with workload probe)", "workload: swarm");
+    }
+  }
+  DrillResult result;
+  result.drill = spec.name;
+  result.hosts = options.hosts;
+  result.dds = options.dds;
+  result.discovery = options.discovery;
+  result.workload = spec.workload;
+  result.run = options.run;
+  result.work_dir = options.work_dir;
+  result.agents = spec.agents;
+  result.duration_s = spec.duration_s;
+  Runner runner(spec, options, &result);
+  runner.Run();
+  return result;
+}
+
+}  // namespace hexswarm::drill

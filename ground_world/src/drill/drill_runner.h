@@ -1,0 +1,74 @@
+// Runs a drill: brings the hosts up (network namespaces or podman containers,
+// through the host tool), starts the workload on them in real time, plays the
+// fault timeline, and ALWAYS undoes every fault and tears the hosts down, on
+// success, on error and on SIGINT/SIGTERM/SIGHUP (blocked while it runs and
+// taken synchronously, so no handler and no global state).
+#ifndef HEXSWARM_GROUND_WORLD_DRILL_DRILL_RUNNER_H_
+#define HEXSWARM_GROUND_WORLD_DRILL_DRILL_RUNNER_H_
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "drill_spec.h"
+#include "probe_analysis.h"
+
+namespace hexswarm::drill {
+
+struct DrillOptions {
+  std::string hosts = "netns";         // netns | podman
+  std::string dds = "fastdds";         // fastdds | cyclonedds | mixed
+  std::string discovery = "multicast"; // multicast | peers
+  std::string host_tool;               // the script for `hosts`
+  std::string probe;                   // hexswarm_drill_probe
+  std::string qos_file;                // hexswarm_qos.yaml
+  std::string work_dir;                // logs, generated XML, probe records
+  std::string run;                     // names every object; default hx<pid>
+  bool no_faults = false;              // the same drill without its faults
+  std::uint64_t seed = 1;              // bursty loss
+  std::int64_t warmup_ms = 2000;       // discovery, excluded from loss
+};
+
+struct FaultResult {
+  int index = 0;
+  std::string kind;
+  std::string hosts;
+  double at_s = 0;
+  double until_s = -1;
+  bool applied = false;
+  bool healed = false;
+  std::optional<std::int64_t> recovery_ms;  // after the heal
+};
+
+struct DrillResult {
+  std::string drill;
+  std::string hosts;
+  std::string dds;
+  std::string discovery;
+  std::string workload;
+  std::string run;
+  std::string work_dir;
+  int agents = 0;
+  double duration_s = 0;
+  bool completed = false;    // the timeline ran to its end
+  bool interrupted = false;  // a signal stopped it
+  std::string error;
+  std::map<std::string, KindLoss> messages;
+  std::vector<FaultResult> faults;
+  std::vector<std::string> vendors;  // per agent
+  bool cleaned_up = false;
+};
+
+// Never throws after the hosts are up: errors end up in result.error, and the
+// hosts are down when it returns. ConfigError/RefusedFaultError are thrown
+// before anything starts.
+DrillResult RunDrill(const DrillSpec& spec, const DrillOptions& options);
+
+// The vendor of agent i: options.dds, or alternating for "mixed".
+std::string AgentVendor(const std::string& dds, int agent);
+
+}  // namespace hexswarm::drill
+
+#endif  // HEXSWARM_GROUND_WORLD_DRILL_DRILL_RUNNER_H_

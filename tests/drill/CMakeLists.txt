@@ -1,0 +1,30 @@
+# Drills: unit tests of the drill format, fault commands and analysis (label
+# unit), and real drills on namespaces and podman containers (label drill;
+# skipped with a message when not root or podman is missing).
+
+add_executable(drill_unit_tests
+  drill_spec_test.cc
+  fault_commands_test.cc
+  probe_analysis_test.cc
+)
+target_link_libraries(drill_unit_tests PRIVATE
+  hexswarm::drill GTest::gtest_main hexswarm::warnings)
+gtest_discover_tests(drill_unit_tests PROPERTIES LABELS unit)
+
+# The CI drill set: >= 30% loss, a partition into halves that heals, a kill -9
+# with restart; for both vendors, on namespaces and on podman containers.
+set(_drills ${CMAKE_SOURCE_DIR}/deploy/drills)
+set(_n 0)
+foreach(_hosts netns podman)
+  foreach(_dds fastdds cyclonedds)
+    foreach(_drill loss30 partition_halves kill_restart)
+      math(EXPR _n "${_n} + 1")
+      set(_name drill_${_hosts}_${_dds}_${_drill})
+      add_test(NAME ${_name}
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_drill_test.sh
+          $<TARGET_FILE:ground_world> ${_drills}/${_drill}.yaml ${_hosts} ${_dds} d${_n})
+      set_tests_properties(${_name} PROPERTIES
+        LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 120)
+    endforeach()
+  endforeach()
+endforeach()

@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# One drill as a ctest test: runs `ground_world drill` and checks its JSON,
+# then checks that nothing of the run is left (namespaces, links, containers,
+# networks). Exit 77 (ctest: skipped) with a message when not root, or when
+# podman/runc are missing for --hosts podman.
+#
+#   run_drill_test.sh GROUND_WORLD DRILL_FILE HOSTS DDS RUN_NAME
+set -euo pipefail
+gw="$1" drill="$2" hosts="$3" dds="$4"
+# Unique per process, so parallel test runs (other build trees) never collide.
+run="${5}$(( $$ % 10000 ))"
+if [ "$(id -u)" -ne 0 ]; then
+  echo "SKIPPED: drills need root (network namespaces, nftables, tc, podman)"; exit 77
+fi
+for tool in ip nft tc; do
+  command -v "$tool" >/dev/null || { echo "SKIPPED: $tool is not installed (deploy/install_deps.sh)"; exit 77; }
+done
+if [ "$hosts" = podman ]; then
+  for tool in podman runc nsenter; do
+    command -v "$tool" >/dev/null || { echo "SKIPPED: $tool is not installed (deploy/install_deps.sh)"; exit 77; }
+  done
+fi
+work="$(mktemp -d /tmp/hexswarm-drill-test.XXXXXX)"
+trap 'rm -rf "$work"' EXIT
+out="$work/result.json"
+rc=0
+"$gw" drill "$drill" --hosts "$hosts" --dds "$dds" --run "$run" --work-dir "$work/run" --json > "$out" || rc=$?
+cat "$out"
+[ "$rc" -eq 0 ] || { echo "FAIL: ground_world drill exited $rc"; tail -n 30 "$work"/run/*.log || true; exit 1; }
+
+python3 - "$out" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+problems = []
+if not r["completed"]: problems.append("drill did not complete: " + r["error"])
+if r["error"]: problems.append("error: " + r["error"])
+if not r["cleaned_up"]: problems.append("not cleaned up")
+for kind in ("map_delta", "intent"):
+    m = r["messages"][kind]
+    if m["received"] == 0: problems.append(kind + ": nothing received at all")
+    # Reliable QoS repairs loss and short outages; only a partition or a kill
+    # loses volatile messages. Never more than a third overall.
+    if m["lost_percent"] > 33: problems.append("%s: %.1f%% lost" % (kind, m["lost_percent"]))
+for f in r["faults"]:
+    if not f["applied"]: problems.append("fault %d (%s) was not applied" % (f["index"], f["kind"]))
+    if f["until_s"] is not None and not f["recovered"]:
+        problems.append("fault %d (%s): not recovered after its heal" % (f["index"], f["kind"]))
+if problems:
+    print("FAIL:\n  " + "\n  ".join(problems)); sys.exit(1)
+print("OK: %s on %s/%s: lost %s, recovery %s" % (r["drill"], r["hosts"], r["dds"],
+      {k: "%.2f%%" % v["lost_percent"] for k, v in r["messages"].items()},
+      [f["recovery_ms"] for f in r["faults"]]))
+PY
+
+left=""
+left+="$(ip netns list | grep "^${run}-" || true)"
+left+="$(ip -o link show | grep -E ": ${run}(br|v[0-9]+)[@:]" || true)"
+if [ "$hosts" = podman ]; then
+  export CONTAINERS_CONF
+  CONTAINERS_CONF="$(dirname "$0")/../../deploy/podman/containers.conf"
+  export CONTAINERS_STORAGE_CONF="${HEXSWARM_PODMAN_ROOT:-/var/tmp/hexswarm-podman}/storage.conf"
+  left+="$(podman ps -a --format '{{.Names}}' | grep "^${run}-" || true)"
+  left+="$(podman network ls --format '{{.Name}}' | grep "^${run}-" || true)"
+fi
+if [ -n "$left" ]; then echo "FAIL: left behind: $left"; exit 1; fi
+echo "OK: nothing left behind"
