@@ -95,7 +95,23 @@ bool DroneAgent::Valid(const Intent& intent) {
 }
 
 void DroneAgent::Learn(CellIndex c, CellState s, bool own) {
-  if (map_.Merge(c, s)) log_.push_back({step_, c, s, own});
+  if (!map_.Merge(c, s)) return;
+  log_.push_back({step_, c, s, own});
+  if (s != CellState::kObstacle) return;
+  // An unexplored cell whose every move-neighbour is an obstacle cannot be
+  // reached; since the free cells are one connected region, it must be an
+  // obstacle too. Inferring it keeps the open-cell counts honest.
+  const CellIndex* nbs = grid_->MoveNeighbours(c);
+  for (int d = 0; d < grid_->num_move_dirs(); ++d) {
+    const CellIndex n = nbs[d];
+    if (n == kNoCell || map_.At(n) != CellState::kUnexplored) continue;
+    bool enclosed = true;
+    const CellIndex* around = grid_->MoveNeighbours(n);
+    for (int e = 0; e < grid_->num_move_dirs() && enclosed; ++e) {
+      enclosed = around[e] == kNoCell || map_.At(around[e]) == CellState::kObstacle;
+    }
+    if (enclosed) Learn(n, CellState::kObstacle, own);
+  }
 }
 
 void DroneAgent::ProcessInbox(const Inbox& inbox) {

@@ -13,7 +13,8 @@ RnnCoordinator::RnnCoordinator(const Grid& grid, const AgentParams& params,
       approaching_(static_cast<std::size_t>(grid.num_subareas())),
       reported_open_(static_cast<std::size_t>(grid.num_subareas())),
       penalty_(static_cast<std::size_t>(grid.num_subareas())),
-      assigned_(static_cast<std::size_t>(num_drones)) {}
+      claim_bid_(static_cast<std::size_t>(grid.num_cells()), kNoBid),
+      claim_owner_(static_cast<std::size_t>(grid.num_cells()), -1) {}
 
 void RnnCoordinator::SetTarget(SubareaId s, Step step) {
   if (s != target_) {
@@ -57,33 +58,31 @@ void RnnCoordinator::ComputePenalties(const CoordinationInput& in) {
   }
 }
 
-CellIndex RnnCoordinator::EndgameCell(const CoordinationInput& in) {
-  std::fill(assigned_.begin(), assigned_.end(), 0);
-  for (CellIndex c = 0; c < grid_->num_cells(); ++c) {
-    if (!in.map->Open(c)) continue;
-    DroneId best = -1;
-    double best_d = std::numeric_limits<double>::infinity();
-    for (DroneId d = 0; d < num_drones_; ++d) {
-      if (assigned_[d]) continue;
-      CellIndex pos = in.position;
-      if (d != in.self) {
-        const Intent* it = in.intents->Get(d);
-        if (it == nullptr || it->position < 0 || it->position >= grid_->num_cells()) {
-          continue;
-        }
-        pos = it->position;
-      }
-      const double dist = grid_->Euclidean(pos, c);
-      if (dist < best_d) {
-        best_d = dist;
-        best = d;
-      }
+void RnnCoordinator::CollectClaims(const CoordinationInput& in) {
+  for (CellIndex c : claimed_cells_) claim_bid_[c] = kNoBid;
+  claimed_cells_.clear();
+  const int n = grid_->num_cells();
+  for (DroneId d = 0; d < num_drones_; ++d) {  // ascending: ties to lower ids
+    if (d == in.self) continue;
+    const Intent* it = in.intents->Get(d);
+    if (it == nullptr || it->target_cell < 0 || it->target_cell >= n ||
+        it->position < 0 || it->position >= n) {
+      continue;
     }
-    if (best < 0) break;
-    if (best == in.self) return c;
-    assigned_[best] = 1;
+    const CellIndex c = it->target_cell;
+    const double bid = grid_->Euclidean(it->position, c);
+    if (claim_bid_[c] == kNoBid) claimed_cells_.push_back(c);
+    if (bid < claim_bid_[c]) {
+      claim_bid_[c] = bid;
+      claim_owner_[c] = d;
+    }
   }
-  return kNoCell;
+}
+
+bool RnnCoordinator::OutBid(const CoordinationInput& in, CellIndex c) const {
+  if (claim_bid_[c] == kNoBid) return false;
+  const double mine = grid_->Euclidean(in.position, c);
+  return claim_bid_[c] < mine || (claim_bid_[c] == mine && claim_owner_[c] < in.self);
 }
 
 Decision RnnCoordinator::Decide(const CoordinationInput& in) {
@@ -93,24 +92,12 @@ Decision RnnCoordinator::Decide(const CoordinationInput& in) {
   PathPlanner& planner = *in.planner;
   const DroneMap& map = *in.map;
 
-  if (params_.endgame_bidding &&
-      map.total_open() <= params_.endgame_factor * num_drones_) {
-    const CellIndex goal = EndgameCell(in);
-    if (goal != kNoCell) {
-      bool reached = false;
-      planner.Bfs(map, in.position, [&](CellIndex c, int) {
-        reached = c == goal;
-        return !reached;
-      });
-      if (reached) {
-        SetTarget(grid_->SubareaOf(goal), in.step);
-        out.next = planner.FirstStepTo(goal);
-        out.target_subarea = target_;
-        out.target_cell = goal;
-        return out;
-      }
-    }
-  }
+  // Open cells left as far as we know: per subarea, ours or fewer if reported.
+  double known_open = 0;
+  for (int w : reported_open_) known_open += w;
+  const bool endgame =
+      params_.endgame_bidding && known_open <= params_.endgame_factor * num_drones_;
+  if (endgame) CollectClaims(in);
 
   // Lower bounds for the early exit: a cell of subarea j is at least lb_j
   // away in a straight line (so g >= lb_j and h >= lb_j), hence it costs at
@@ -148,7 +135,7 @@ Decision RnnCoordinator::Decide(const CoordinationInput& in) {
         return false;
       }
     }
-    if (!map.Open(c)) return true;
+    if (!map.Open(c) || (endgame && OutBid(in, c))) return true;
     const SubareaId s = grid_->SubareaOf(c);
     const double cost = g + (grid_->Centre(c) - here).norm() + penalty_[s];
     if (cost < best) {

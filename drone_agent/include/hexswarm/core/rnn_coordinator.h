@@ -16,10 +16,13 @@
 // happens only when that subarea is still the best one iteration later. Both
 // together break the symmetric oscillation of the paper's Fig. 4.
 //
-// End game (endgame_bidding): once the open cells the drone knows are at most
-// endgame_factor x drones, the open cells are auctioned in index order, each
-// to the nearest (straight line, ties: lower id) drone not yet given one; a
-// drone that gets a cell goes there, one that gets none falls back to RNN.
+// End game (endgame_bidding): once the open cells left as far as the drone
+// knows (the sum of W over the subareas) are at most endgame_factor x drones,
+// every cell is auctioned among the drones that target it: a drone's bid is
+// its straight-line distance to the cell (computable by every drone from the
+// intents' positions and target cells); a drone skips the cells on which
+// another drone bid better (ties: lower id) in the previous iteration and
+// takes the cheapest of the rest.
 #ifndef HEXSWARM_CORE_RNN_COORDINATOR_H_
 #define HEXSWARM_CORE_RNN_COORDINATOR_H_
 
@@ -45,7 +48,10 @@ class RnnCoordinator final : public Coordinator {
 
  private:
   void ComputePenalties(const CoordinationInput& in);
-  CellIndex EndgameCell(const CoordinationInput& in);
+  // End game: the best bid of the other drones on each cell they target.
+  void CollectClaims(const CoordinationInput& in);
+  // True if another drone bid better for cell c.
+  bool OutBid(const CoordinationInput& in, CellIndex c) const;
   void SetTarget(SubareaId s, Step step);
 
   const Grid* grid_;
@@ -57,7 +63,10 @@ class RnnCoordinator final : public Coordinator {
   std::vector<int> approaching_;  // S per subarea
   std::vector<int> reported_open_;
   std::vector<double> penalty_;
-  std::vector<char> assigned_;
+  static constexpr double kNoBid = 1e300;
+  std::vector<double> claim_bid_;  // per cell
+  std::vector<DroneId> claim_owner_;
+  std::vector<CellIndex> claimed_cells_;
   struct Bound {
     double lb;
     double lb_plus_penalty;
