@@ -3,10 +3,14 @@
 # hexswarm-hosts and ../podman/hexswarm-podman).
 #
 #   render_dds_configs DIR DISCOVERY HOST=ADDRESS...
-# writes DIR/HOST/fastdds.xml (Fast DDS profile hexswarm_participant) and
-# DIR/HOST/cyclonedds.xml for DISCOVERY = multicast | peers.
+# writes, for DISCOVERY = multicast | peers, a qos_profiles directory per host
+# (what drone_agent/ground_world --qos-dir read): DIR/HOST/fastdds_profiles.xml
+# (Fast DDS profile hexswarm_participant), DIR/HOST/cyclonedds.xml and a copy
+# of the vendor-neutral QoS file (HEXSWARM_QOS_FILE, default
+# qos_profiles/hexswarm_qos.yaml of this repository).
 
 DDS_TEMPLATES="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/templates"
+DDS_QOS_FILE="${HEXSWARM_QOS_FILE:-$DDS_TEMPLATES/../../../qos_profiles/hexswarm_qos.yaml}"
 # Participants of one vendor per host and domain: one process per host (an
 # agent or the world) has one participant per domain; 4 leaves room for a
 # restarted process whose predecessor's participant has not yet expired.
@@ -34,9 +38,10 @@ render_dds_configs() {
   cpeers="${cpeers%$'\n'}"
   for pair in "$@"; do
     mkdir -p "$dir/${pair%%=*}"
-    render_dds_template "$DDS_TEMPLATES/fastdds_${discovery}.xml.in" "$dir/${pair%%=*}/fastdds.xml" \
+    render_dds_template "$DDS_TEMPLATES/fastdds_${discovery}.xml.in" "$dir/${pair%%=*}/fastdds_profiles.xml" \
       "${pair%%=*}" "${pair#*=}" "$fpeers" "$cpeers"
     render_dds_template "$DDS_TEMPLATES/cyclonedds_${discovery}.xml.in" "$dir/${pair%%=*}/cyclonedds.xml" \
       "${pair%%=*}" "${pair#*=}" "$fpeers" "$cpeers"
+    cp "$DDS_QOS_FILE" "$dir/${pair%%=*}/hexswarm_qos.yaml"
   done
 }

@@ -24,12 +24,24 @@ struct DrillFlags {
 
 int RunDrillCommand(DrillFlags flags) {
   // Everything is checked before anything starts: the file, refused faults.
-  const drill::DrillSpec spec = drill::LoadDrill(flags.file);
+  drill::DrillSpec spec;
+  try {
+    spec = drill::LoadDrill(flags.file);
+  } catch (const drill::RefusedFaultError& e) {
+    std::cerr << "ground_world: " << e.what() << "\n";
+    return 2;
+  }
   auto& o = flags.options;
   const drill::DrillPaths paths = drill::DefaultDrillPaths();
   if (o.host_tool.empty()) o.host_tool = o.hosts == "podman" ? paths.podman_tool : paths.netns_tool;
   if (o.probe.empty()) o.probe = paths.probe;
   if (o.qos_file.empty()) o.qos_file = paths.qos_file;
+  if (o.drone_agent.empty()) o.drone_agent = paths.drone_agent;
+  if (o.ground_world.empty()) {
+    char self[4096] = {};
+    const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
+    o.ground_world = n > 0 ? std::string(self, static_cast<std::size_t>(n)) : "ground_world";
+  }
   if (o.run.empty()) o.run = "hx" + std::to_string(getpid() % 10000000);
   if (o.work_dir.empty()) o.work_dir = "/tmp/hexswarm-drill-" + o.run;
   if (geteuid() != 0) {
@@ -37,7 +49,13 @@ int RunDrillCommand(DrillFlags flags) {
     return 77;
   }
   mkdir(o.work_dir.c_str(), 0755);
-  const drill::DrillResult result = drill::RunDrill(spec, o);
+  drill::DrillResult result;
+  try {
+    result = drill::RunDrill(spec, o);
+  } catch (const drill::RefusedFaultError& e) {
+    std::cerr << "ground_world: " << e.what() << "\n";
+    return 2;
+  }
   if (flags.json) {
     std::cout << drill::ResultToJson(result).dump(2) << "\n";
   } else {

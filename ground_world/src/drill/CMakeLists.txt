@@ -26,7 +26,8 @@ target_link_libraries(hexswarm_drill_probe PRIVATE
 get_filename_component(_hexswarm_source_dir ${CMAKE_CURRENT_SOURCE_DIR}/../../.. ABSOLUTE)
 set_property(SOURCE drill_paths.cc APPEND PROPERTY COMPILE_DEFINITIONS
   HEXSWARM_DRILL_SOURCE_DIR="${_hexswarm_source_dir}"
-  HEXSWARM_DRILL_PROBE_PATH="$<TARGET_FILE:hexswarm_drill_probe>")
+  HEXSWARM_DRILL_PROBE_PATH="$<TARGET_FILE:hexswarm_drill_probe>"
+  HEXSWARM_DRILL_AGENT_PATH="$<TARGET_FILE:drone_agent>")
 
 # `ground_world drill`: the command's file and this library join the
 # executable defined in ground_world/CMakeLists.txt.

@@ -23,7 +23,7 @@ int StatusCode(int status) {
 }  // namespace
 
 pid_t StartChild(const std::vector<std::string>& argv, const std::string& log_path,
-                 const std::string& input) {
+                 const std::string& input, const std::string& stdout_path) {
   if (argv.empty()) throw Error("drill: empty command");
   int pipe_fds[2] = {-1, -1};
   if (pipe2(pipe_fds, O_CLOEXEC) != 0) throw Error(std::string("drill: pipe: ") + std::strerror(errno));
@@ -42,6 +42,10 @@ pid_t StartChild(const std::vector<std::string>& argv, const std::string& log_pa
     if (out >= 0) {
       dup2(out, STDOUT_FILENO);
       dup2(out, STDERR_FILENO);
+    }
+    if (!stdout_path.empty()) {
+      const int so = open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (so >= 0) dup2(so, STDOUT_FILENO);
     }
     execvp(args[0], args.data());
     _exit(127);

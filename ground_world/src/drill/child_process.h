@@ -14,8 +14,9 @@
 namespace hexswarm::drill {
 
 // Starts argv; returns its pid. Throws hexswarm::Error when it cannot start.
+// stdout goes to stdout_path when given, else to log_path with stderr.
 pid_t StartChild(const std::vector<std::string>& argv, const std::string& log_path,
-                 const std::string& input = "");
+                 const std::string& input = "", const std::string& stdout_path = "");
 // Runs argv to its end; returns its exit status (128 + signal when killed).
 // Output is appended to log_path ("" = discarded).
 int RunChild(const std::vector<std::string>& argv, const std::string& input = "",

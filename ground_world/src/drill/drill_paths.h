@@ -12,6 +12,7 @@ struct DrillPaths {
   std::string podman_tool;  // deploy/podman/hexswarm-podman
   std::string probe;        // hexswarm_drill_probe
   std::string qos_file;     // qos_profiles/hexswarm_qos.yaml
+  std::string drone_agent;  // the drone_agent binary (swarm workload)
 };
 
 DrillPaths DefaultDrillPaths();

@@ -9,6 +9,44 @@ double LostPercent(const KindLoss& loss) {
   return loss.expected ? 100.0 * static_cast<double>(loss.lost()) / static_cast<double>(loss.expected) : 0.0;
 }
 
+
+nlohmann::json ParseOrNull(const std::string& text) {
+  if (text.empty()) return nullptr;
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception&) {
+    return nullptr;
+  }
+}
+
+// Swarm workload: exploration against the fault-free in-process baseline.
+nlohmann::json Exploration(const DrillResult& r) {
+  const nlohmann::json world = ParseOrNull(r.world_json);
+  const nlohmann::json base = ParseOrNull(r.baseline_json);
+  if (world.is_null()) return nullptr;
+  auto num = [](const nlohmann::json& j, const char* key) -> nlohmann::json {
+    return j.is_object() && j.contains(key) ? j.at(key) : nlohmann::json(nullptr);
+  };
+  nlohmann::json out = {{"finished", num(world, "finished")},
+                        {"steps", num(world, "steps")},
+                        {"redundant_visits", num(world, "redundant_visits")},
+                        {"unvisited_cells", num(world, "unvisited_cells")},
+                        {"messages", num(world, "messages")},
+                        {"dropped_messages", num(world, "dropped_messages")},
+                        {"baseline",
+                         {{"finished", num(base, "finished")},
+                          {"steps", num(base, "steps")},
+                          {"redundant_visits", num(base, "redundant_visits")}}}};
+  if (out["steps"].is_number() && out["baseline"]["steps"].is_number()) {
+    out["extra_steps"] = out["steps"].get<std::int64_t>() - out["baseline"]["steps"].get<std::int64_t>();
+  }
+  if (out["redundant_visits"].is_number() && out["baseline"]["redundant_visits"].is_number()) {
+    out["extra_reexplored"] = out["redundant_visits"].get<std::int64_t>() -
+                              out["baseline"]["redundant_visits"].get<std::int64_t>();
+  }
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json ResultToJson(const DrillResult& r) {
@@ -37,8 +75,8 @@ nlohmann::json ResultToJson(const DrillResult& r) {
           {"work_dir", r.work_dir}, {"completed", r.completed}, {"interrupted", r.interrupted},
           {"error", r.error},     {"cleaned_up", r.cleaned_up}, {"messages", messages},
           {"faults", faults},
-          // The probe workload explores nothing; the swarm workload fills these.
-          {"exploration", nullptr}};
+          // The probe workload explores nothing (null); the swarm workload fills it.
+          {"exploration", Exploration(r)}};
 }
 
 std::string ResultTable(const DrillResult& r) {
@@ -59,6 +97,14 @@ std::string ResultTable(const DrillResult& r) {
         !f.healed ? "-" : (f.recovery_ms ? std::to_string(*f.recovery_ms) : "NOT RECOVERED");
     out += fmt::format("{:<3} {:<13} {:<18} {:>6.1f} {:>7} {:>14}\n", f.index, f.kind, f.hosts.substr(0, 18),
                        f.at_s, until, recovery);
+  }
+  const nlohmann::json e = Exploration(r);
+  if (!e.is_null()) {
+    out += fmt::format("exploration: finished {} in {} steps, {} re-explored; baseline (same seed, no faults): "
+                       "finished {} in {} steps, {} re-explored\n",
+                       e["finished"].dump(), e["steps"].dump(), e["redundant_visits"].dump(),
+                       e["baseline"]["finished"].dump(), e["baseline"]["steps"].dump(),
+                       e["baseline"]["redundant_visits"].dump());
   }
   out += fmt::format("cleaned up: {}\n", r.cleaned_up ? "yes" : "NO");
   return out;

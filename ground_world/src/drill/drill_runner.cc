@@ -95,6 +95,13 @@ class Runner {
     tool_.Up(hosts, options_.discovery);
 
     epoch_ms_ = WallMs();
+    // Probes on every agent host, for loss and recovery figures, and with
+    // the swarm workload the world and the agents.
+    if (Swarm()) {
+      RunBaseline();
+      StartWorld();
+      for (int i = 0; i < spec_.agents; ++i) StartAgent(i);
+    }
     for (int i = 0; i < spec_.agents; ++i) StartProbe(i);
 
     std::vector<Event> events;
@@ -120,8 +127,15 @@ class Runner {
       double t = spec_.duration_s;
       if (next < events.size()) t = std::min(t, events[next].t);
       for (const auto& b : bursty_) t = std::min(t, b.next_switch_s);
+      // The swarm ends when the world does (full coverage or step limit).
+      if (Swarm()) t = std::min(t, Now() + 0.2);
       if (!WaitUntil(t)) return;
       if (t >= spec_.duration_s) break;
+      if (Swarm() && pids_["world"] > 0 && WaitChild(pids_["world"], std::chrono::milliseconds(0))) {
+        pids_["world"] = 0;
+        world_ended_ = true;
+        break;
+      }
       while (next < events.size() && events[next].t <= Now()) {
         const Event e = events[next++];
         if (e.undo) {
@@ -132,21 +146,95 @@ class Runner {
       }
       SwitchBursty();
     }
-    // The probes stop publishing at the end and drain for 1 s.
-    for (auto& [host, pid] : pids_) {
-      if (pid <= 0) continue;
-      const auto status = WaitChild(pid, std::chrono::seconds(20));
-      if (!status) KillChild(pid);
-      pid = 0;
+    // The probes stop publishing at the end and drain for 1 s; the world
+    // stops at its --timeout (the drill's end), the agents when it has.
+    if (Swarm() && pids_["world"] > 0) {
+      const auto status = WaitChild(pids_["world"], std::chrono::seconds(30));
+      if (!status) KillChild(pids_["world"]);
+      pids_["world"] = 0;
+      world_ended_ = status.has_value();
+    }
+    // Then the agents (they end when the world has) or, without a swarm, the
+    // probes (they stop at the drill's end and drain for 1 s).
+    for (auto* pids : {&pids_, &probe_pids_}) {
+      if (Swarm() && pids == &probe_pids_) {
+        // The swarm's end is the drill's end: stop the probes (their records
+        // are flushed line by line).
+        for (auto& [host, pid] : probe_pids_) {
+          if (pid > 0) tool_.Kill(host);
+        }
+      }
+      for (auto& [host, pid] : *pids) {
+        if (pid <= 0) continue;
+        const auto status = WaitChild(pid, std::chrono::seconds(20));
+        if (!status) KillChild(pid);
+        pid = 0;
+        if (Swarm() && pids == &probe_pids_) continue;
+        if (!status || *status != 0) {
+          const std::string why = status ? "exited with status " + std::to_string(*status) : "did not stop";
+          if (!result_->error.empty()) result_->error += "; ";
+          result_->error += "the " + std::string(Swarm() ? "agent" : "probe") + " on " + host + " " + why +
+                            " (see " + options_.work_dir + "/" + host + (Swarm() ? "" : ".probe") + ".log)";
+        }
+      }
     }
     result_->completed = true;
   }
 
-  void StartProbe(int agent) {
+  bool Swarm() const { return spec_.workload == "swarm"; }
+
+  std::vector<std::string> ScenarioArgs() const {
+    std::vector<std::string> args = {"--drones", std::to_string(spec_.agents)};
+    for (const auto& [key, value] : spec_.scenario) {
+      args.push_back("--set");
+      args.push_back(key + "=" + value);
+    }
+    return args;
+  }
+
+  // `ground_world run --json`, in process, same scenario: the fault-free
+  // reference for steps and re-explored cells.
+  void RunBaseline() {
+    std::vector<std::string> argv = {options_.ground_world, "run", "--json"};
+    for (const auto& a : ScenarioArgs()) argv.push_back(a);
+    const std::string out = options_.work_dir + "/baseline.json";
+    const pid_t pid = StartChild(argv, options_.work_dir + "/baseline.log", "", out);
+    const auto status = WaitChild(pid, std::chrono::seconds(120));
+    if (!status) KillChild(pid);
+    std::ifstream file(out);
+    std::stringstream text;
+    text << file.rdbuf();
+    result_->baseline_json = text.str();
+  }
+
+  void StartWorld() {
+    const int incarnation = incarnations_["world"]++;
+    const int rate = std::max(1, 1000 / spec_.tick_ms);
+    std::vector<std::string> argv = {
+        options_.ground_world, "world", "--dds", AgentVendor(options_.dds, 0), "--mode", "realtime",
+        "--rate", std::to_string(rate), "--qos-dir", tool_.QosDir("world"), "--json",
+        "--timeout", std::to_string(static_cast<int>(spec_.duration_s - Now()) + 1)};
+    for (const auto& a : ScenarioArgs()) argv.push_back(a);
+    world_out_ = options_.work_dir + "/world." + std::to_string(incarnation) + ".json";
+    pids_["world"] = tool_.Start("world", argv, options_.work_dir + "/world.log", world_out_);
+  }
+
+  void StartAgent(int agent) {
     const std::string host = "a" + std::to_string(agent);
     const int incarnation = incarnations_[host]++;
     const std::string vendor = AgentVendor(options_.dds, agent);
     if (incarnation == 0) result_->vendors.push_back(vendor);
+    std::vector<std::string> argv = {options_.drone_agent, "--id", std::to_string(agent), "--dds", vendor,
+                                     "--mode", "realtime", "--qos-dir", tool_.QosDir(host)};
+    for (const auto& a : ScenarioArgs()) argv.push_back(a);
+    pids_[host] = tool_.Start(host, argv, options_.work_dir + "/" + host + ".log");
+  }
+
+  void StartProbe(int agent) {
+    const std::string host = "a" + std::to_string(agent);
+    const int incarnation = probe_incarnations_[host]++;
+    const std::string vendor = AgentVendor(options_.dds, agent);
+    if (incarnation == 0 && !Swarm()) result_->vendors.push_back(vendor);
     const std::string out = options_.work_dir + "/out/" + host + "." + std::to_string(incarnation) + ".jsonl";
     outputs_.push_back(out);
     const std::vector<std::string> argv = {
@@ -156,8 +244,11 @@ class Runner {
         "--end-ms", std::to_string(static_cast<std::int64_t>(spec_.duration_s * 1000)),
         "--period-ms", std::to_string(spec_.period_ms),
         // A restarted probe continues the numbering: no message is counted twice.
-        "--first-sequence", std::to_string(incarnation * 1000000), "--out", out};
-    pids_[host] = tool_.Start(host, argv, options_.work_dir + "/" + host + ".log");
+        "--first-sequence", std::to_string(incarnation * 1000000), "--out", out,
+        // Partitions of its own: beside a swarm, on the same domains and so
+        // under the same faults, it never feeds the drones.
+        "--partition-prefix", "hexswarm_drill_probe"};
+    probe_pids_[host] = tool_.Start(host, argv, options_.work_dir + "/" + host + ".probe.log");
   }
 
   void RunAll(const std::vector<HostCommand>& commands) {
@@ -179,9 +270,11 @@ class Runner {
     if (f.kind == FaultKind::kKill) {
       for (const auto& h : f.hosts) {
         tool_.Kill(h);
-        if (pids_[h] > 0) {
-          if (!WaitChild(pids_[h], std::chrono::seconds(5))) KillChild(pids_[h]);
-          pids_[h] = 0;
+        for (auto* pids : {&pids_, &probe_pids_}) {
+          pid_t& pid = (*pids)[h];
+          if (pid <= 0) continue;
+          if (!WaitChild(pid, std::chrono::seconds(5))) KillChild(pid);
+          pid = 0;
         }
       }
       return;
@@ -204,7 +297,10 @@ class Runner {
     fr.healed = true;
     heal_ms_[index] = WallMs() - epoch_ms_;
     if (f.kind == FaultKind::kKill) {
-      for (const auto& h : f.hosts) StartProbe(std::stoi(h.substr(1)));
+      for (const auto& h : f.hosts) {
+        if (Swarm()) StartAgent(std::stoi(h.substr(1)));
+        StartProbe(std::stoi(h.substr(1)));
+      }
       return;
     }
     bursty_.erase(std::remove_if(bursty_.begin(), bursty_.end(),
@@ -225,11 +321,13 @@ class Runner {
   }
 
   void CleanUp() {
-    for (auto& [host, pid] : pids_) {
-      if (pid > 0) {
-        tool_.Kill(host);
-        KillChild(pid);
-        pid = 0;
+    for (auto* pids : {&pids_, &probe_pids_}) {
+      for (auto& [host, pid] : *pids) {
+        if (pid > 0) {
+          tool_.Kill(host);
+          KillChild(pid);
+          pid = 0;
+        }
       }
     }
     // Undo in reverse order; keep going whatever fails (the hosts go anyway).
@@ -248,6 +346,13 @@ class Runner {
   }
 
   void Analyse() {
+    if (Swarm()) {
+      std::ifstream file(world_out_);
+      std::stringstream text;
+      text << file.rdbuf();
+      result_->world_json = text.str();
+      if (!world_ended_ && result_->error.empty()) result_->error = "the world did not end by itself";
+    }
     std::vector<ProbeIncarnation> probes;
     for (const auto& path : outputs_) {
       std::ifstream file(path);
@@ -276,12 +381,16 @@ class Runner {
   sigset_t signals_;
   bool hosts_up_ = false;
   std::int64_t epoch_ms_ = 0;
-  std::map<std::string, pid_t> pids_;
+  std::map<std::string, pid_t> pids_;        // world and agents
+  std::map<std::string, pid_t> probe_pids_;  // probes, by host
+  std::map<std::string, int> probe_incarnations_;
   std::map<std::string, int> incarnations_;
   std::vector<std::string> outputs_;
   std::vector<int> active_;
   std::vector<BurstyState> bursty_;
   std::map<int, std::int64_t> heal_ms_;
+  std::string world_out_;
+  bool world_ended_ = false;
 };
 
 }  // namespace
@@ -292,13 +401,12 @@ std::string AgentVendor(const std::string& dds, int agent) {
 }
 
 DrillResult RunDrill(const DrillSpec& spec, const DrillOptions& options) {
-  if (spec.workload == "swarm") {
-    throw Error("drill: workload 'swarm' needs the drone_agent binary and `ground_world world` (issue 4), "
-                "which this build does not have yet; use workload: probe");
-  }
   for (const auto& f : spec.faults) {
     if (f.kind == FaultKind::kRestartWorld) {
-      throw ConfigError("restart_world", "(with workload probe)", "workload: swarm");
+      // Refused, not skipped: `ground_world world` keeps no checkpoint yet.
+      throw RefusedFaultError(
+          "drill fault 'restart_world' is refused: `ground_world world` has no checkpoint to resume "
+          "from yet (a restarted world would start a new run, not resume this one)");
     }
   }
   DrillResult result;

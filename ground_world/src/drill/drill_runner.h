@@ -22,7 +22,9 @@ struct DrillOptions {
   std::string dds = "fastdds";         // fastdds | cyclonedds | mixed
   std::string discovery = "multicast"; // multicast | peers
   std::string host_tool;               // the script for `hosts`
-  std::string probe;                   // hexswarm_drill_probe
+  std::string probe;                   // hexswarm_drill_probe (probe workload)
+  std::string ground_world;            // ground_world (swarm: world and baseline)
+  std::string drone_agent;             // drone_agent (swarm workload)
   std::string qos_file;                // hexswarm_qos.yaml
   std::string work_dir;                // logs, generated XML, probe records
   std::string run;                     // names every object; default hx<pid>
@@ -59,6 +61,10 @@ struct DrillResult {
   std::vector<FaultResult> faults;
   std::vector<std::string> vendors;  // per agent
   bool cleaned_up = false;
+  // Swarm workload: the world's --json output and that of `ground_world run
+  // --json` on the same scenario and seed without faults (in process).
+  std::string world_json;
+  std::string baseline_json;
 };
 
 // Never throws after the hosts are up: errors end up in result.error, and the

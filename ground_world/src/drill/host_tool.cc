@@ -46,7 +46,7 @@ void HostTool::Down() {
   }
 }
 
-std::string HostTool::FastDdsXml(const std::string& host) const { return dir_ + "/" + host + "/fastdds.xml"; }
+std::string HostTool::FastDdsXml(const std::string& host) const { return dir_ + "/" + host + "/fastdds_profiles.xml"; }
 std::string HostTool::CycloneDdsXml(const std::string& host) const {
   return dir_ + "/" + host + "/cyclonedds.xml";
 }
@@ -60,12 +60,12 @@ int HostTool::InNetns(const HostCommand& command) {
 }
 
 pid_t HostTool::Start(const std::string& host, const std::vector<std::string>& argv,
-                      const std::string& log_path) {
+                      const std::string& log_path, const std::string& stdout_path) {
   auto full = Verb("exec");
   full.push_back(host);
   full.push_back("--");
   full.insert(full.end(), argv.begin(), argv.end());
-  return StartChild(full, log_path);
+  return StartChild(full, log_path, "", stdout_path);
 }
 
 void HostTool::Kill(const std::string& host) {

@@ -6,7 +6,7 @@
 //   exec --run RUN HOST -- CMD (the workload: runs CMD on the host; exec'd)
 //   netns --run RUN HOST -- CMD (root-side tools, nft/tc, in the host's netns)
 //   kill --run RUN HOST        (kill -9 the workload processes of the host)
-// and write DIR/hosts.tsv and DIR/HOST/{fastdds,cyclonedds}.xml.
+// and write DIR/hosts.tsv and DIR/HOST/{fastdds_profiles,cyclonedds}.xml, hexswarm_qos.yaml.
 #ifndef HEXSWARM_GROUND_WORLD_DRILL_HOST_TOOL_H_
 #define HEXSWARM_GROUND_WORLD_DRILL_HOST_TOOL_H_
 
@@ -32,7 +32,9 @@ class HostTool {
   // Returns the command's exit status.
   int InNetns(const HostCommand& command);
   pid_t Start(const std::string& host, const std::vector<std::string>& argv,
-              const std::string& log_path);
+              const std::string& log_path, const std::string& stdout_path = "");
+  // The host's qos_profiles directory (drone_agent/ground_world --qos-dir).
+  std::string QosDir(const std::string& host) const { return dir_ + "/" + host; }
   void Kill(const std::string& host);
   const std::string& log_path() const { return log_; }
 

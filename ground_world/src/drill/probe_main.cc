@@ -42,6 +42,7 @@ struct Options {
   std::int64_t period_ms = 50;
   int domain_base = -1;
   std::uint32_t first_sequence = 0;
+  std::string partition_prefix;
   std::string out;
 };
 
@@ -53,6 +54,10 @@ int Run(const Options& options) {
     config.qos.domains.short_range = options.domain_base;
     config.qos.domains.long_range = options.domain_base + 1;
     config.qos.domains.control = options.domain_base + 2;
+  }
+  if (!options.partition_prefix.empty()) {
+    config.qos.partitions.global = options.partition_prefix;
+    config.qos.partitions.zone_prefix = options.partition_prefix + "_zone_";
   }
   config.fastdds_profiles_file = options.fastdds_xml;
   config.cyclonedds_config_file = options.cyclonedds_xml;
@@ -140,6 +145,8 @@ int main(int argc, char** argv) {
                  "short_range domain id (long_range +1, control +2); default: the QoS file's");
   app.add_option("--first-sequence", options.first_sequence,
                  "sequence number of the first message (a restarted probe continues)");
+  app.add_option("--partition-prefix", options.partition_prefix,
+                 "partition names of its own (beside a swarm on the same domains)");
   app.add_option("--out", options.out, "JSON output file (default stdout)");
   CLI11_PARSE(app, argc, argv);
   try {
