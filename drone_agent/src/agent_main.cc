@@ -6,6 +6,7 @@
 #include <csignal>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -58,11 +59,13 @@ int RunAgent(const AgentFlags& flags) {
                            transport.get(), link.get(), options, &std::cerr);
   const hexswarm::AgentNodeResult r = node.Run(g_stop);
   if (flags.verbose || r.dropped() > 0 || r.gather_timeouts > 0) {
-    std::cerr << "drone_agent " << flags.id << " (" << vendor << "): " << r.steps
+    std::ostringstream line;  // one write: agents share the launcher's stderr
+    line << "drone_agent " << flags.id << " (" << vendor << "): " << r.steps
               << " steps, dropped " << r.dropped() << " (bad_cell " << r.drops.bad_cell
               << ", bad_sender " << r.drops.bad_sender << ", stale " << r.drops.stale
               << ", oversize " << r.drops.oversize << ", bad_step " << r.bad_step
               << "), gather timeouts " << r.gather_timeouts << "\n";
+    std::cerr << line.str() << std::flush;
   }
   switch (r.end) {
     case hexswarm::AgentNodeResult::End::kRunOver: return 0;

@@ -1,6 +1,7 @@
 #include "hexswarm/node/agent_node.h"
 
 #include <ostream>
+#include <string>
 #include <thread>
 
 namespace hexswarm {
@@ -42,7 +43,10 @@ AgentNodeResult AgentNode::Run(const std::atomic<bool>& stop) {
     if (!tick) {
       Beat(next, next == 0 ? AgentState::kReady : AgentState::kRunning, false);
       if (Clock::now() >= deadline) {
-        if (log_) *log_ << "drone_agent " << id_ << ": no tick for step " << next << "\n";
+        if (log_) {
+          *log_ << ("drone_agent " + std::to_string(id_) + ": no tick for step " +
+                    std::to_string(next) + "\n");
+        }
         result_.end = AgentNodeResult::End::kTimeout;
         return result_;
       }
@@ -77,7 +81,11 @@ void AgentNode::Gather(const std::atomic<bool>& stop) {
     if (options_.mode == RunMode::kRealtime || gatherer_.Complete() || stop.load()) return;
     if (Clock::now() >= deadline) {
       ++result_.gather_timeouts;
-      if (log_) *log_ << "drone_agent " << id_ << ": gather timeout, missing " << gatherer_.Missing() << "\n";
+      if (log_) {
+        *log_ << ("drone_agent " + std::to_string(id_) + ": gather timeout, missing " +
+                  gatherer_.Missing() + "\n")
+              << std::flush;
+      }
       return;
     }
     std::this_thread::sleep_for(std::chrono::microseconds(100));

@@ -1,0 +1,43 @@
+# Launcher tests: the world and drone_agent processes over DDS (label `dds`),
+# and the agent's message gathering (label `unit`).
+
+add_library(hexswarm_launch_test_support STATIC launch_support.cc)
+target_include_directories(hexswarm_launch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hexswarm_launch_test_support PRIVATE hexswarm::warnings)
+
+add_executable(inbox_gatherer_test inbox_gatherer_test.cc)
+target_link_libraries(inbox_gatherer_test PRIVATE
+  hexswarm::agent_node GTest::gtest_main hexswarm::warnings)
+add_test(NAME inbox_gatherer_test COMMAND inbox_gatherer_test)
+set_tests_properties(inbox_gatherer_test PROPERTIES LABELS unit)
+
+if(HEXSWARM_WITH_FASTDDS AND HEXSWARM_WITH_CYCLONEDDS)
+  add_executable(launch_test launch_test.cc)
+  target_compile_definitions(launch_test PRIVATE
+    HEXSWARM_GROUND_WORLD="$<TARGET_FILE:ground_world>"
+    HEXSWARM_DRONE_AGENT="$<TARGET_FILE:drone_agent>")
+  target_link_libraries(launch_test PRIVATE
+    hexswarm::sim hexswarm::config hexswarm_launch_test_support nlohmann_json::nlohmann_json
+    GTest::gtest_main hexswarm::warnings)
+  add_dependencies(launch_test ground_world drone_agent)
+  foreach(_case fastdds cyclonedds mixed)
+    add_test(NAME launch_${_case} COMMAND launch_test
+      --gtest_filter=Fleets/LaunchEqualsInProcess.SameMetricsAndHash/${_case})
+    set_tests_properties(launch_${_case} PROPERTIES LABELS dds TIMEOUT 180)
+  endforeach()
+  add_test(NAME launch_teardown COMMAND launch_test --gtest_filter=LaunchTeardown.*)
+  set_tests_properties(launch_teardown PROPERTIES LABELS dds TIMEOUT 120)
+
+  add_executable(rogue_test rogue_test.cc)
+  target_compile_definitions(rogue_test PRIVATE
+    HEXSWARM_GROUND_WORLD="$<TARGET_FILE:ground_world>"
+    HEXSWARM_DRONE_AGENT="$<TARGET_FILE:drone_agent>"
+    HEXSWARM_TEST_QOS_DIR="${HEXSWARM_QOS_DIR}")
+  target_link_libraries(rogue_test PRIVATE
+    hexswarm::sim hexswarm::config hexswarm::agent_node hexswarm::transport_dds
+    hexswarm_launch_test_support nlohmann_json::nlohmann_json GTest::gtest_main
+    hexswarm::warnings)
+  add_dependencies(rogue_test ground_world drone_agent)
+  add_test(NAME rogue_input COMMAND rogue_test)
+  set_tests_properties(rogue_input PROPERTIES LABELS dds TIMEOUT 180)
+endif()
