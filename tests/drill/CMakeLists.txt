@@ -17,12 +17,17 @@ set(_drills ${CMAKE_SOURCE_DIR}/deploy/drills)
 set(_n 0)
 foreach(_hosts netns podman)
   foreach(_dds fastdds cyclonedds)
-    foreach(_drill loss30 partition_halves kill_restart)
+    # drill:limit of lost messages in percent (reliable QoS repairs random
+    # loss and a short kill; a partition loses what crosses it).
+    foreach(_case loss30:5 partition_halves:100 kill_restart:5)
+      string(REPLACE ":" ";" _case "${_case}")
+      list(GET _case 0 _drill)
+      list(GET _case 1 _max_lost)
       math(EXPR _n "${_n} + 1")
       set(_name drill_${_hosts}_${_dds}_${_drill})
       add_test(NAME ${_name}
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_drill_test.sh
-          $<TARGET_FILE:ground_world> ${_drills}/${_drill}.yaml ${_hosts} ${_dds} d${_n})
+          $<TARGET_FILE:ground_world> ${_drills}/${_drill}.yaml ${_hosts} ${_dds} d${_n} ${_max_lost})
       set_tests_properties(${_name} PROPERTIES
         LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 120)
     endforeach()

@@ -4,9 +4,9 @@
 # networks). Exit 77 (ctest: skipped) with a message when not root, or when
 # podman/runc are missing for --hosts podman.
 #
-#   run_drill_test.sh GROUND_WORLD DRILL_FILE HOSTS DDS RUN_NAME
+#   run_drill_test.sh GROUND_WORLD DRILL_FILE HOSTS DDS RUN_NAME MAX_LOST_PERCENT
 set -euo pipefail
-gw="$1" drill="$2" hosts="$3" dds="$4"
+gw="$1" drill="$2" hosts="$3" dds="$4" max_lost="$6"
 # Unique per process, so parallel test runs (other build trees) never collide.
 run="${5}$(( $$ % 10000 ))"
 if [ "$(id -u)" -ne 0 ]; then
@@ -28,9 +28,10 @@ rc=0
 cat "$out"
 [ "$rc" -eq 0 ] || { echo "FAIL: ground_world drill exited $rc"; tail -n 30 "$work"/run/*.log || true; exit 1; }
 
-python3 - "$out" <<'PY'
+python3 - "$out" "$max_lost" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
+max_lost = float(sys.argv[2])
 problems = []
 if not r["completed"]: problems.append("drill did not complete: " + r["error"])
 if r["error"]: problems.append("error: " + r["error"])
@@ -38,9 +39,10 @@ if not r["cleaned_up"]: problems.append("not cleaned up")
 for kind in ("map_delta", "intent"):
     m = r["messages"][kind]
     if m["received"] == 0: problems.append(kind + ": nothing received at all")
-    # Reliable QoS repairs loss and short outages; only a partition or a kill
-    # loses volatile messages. Never more than a third overall.
-    if m["lost_percent"] > 33: problems.append("%s: %.1f%% lost" % (kind, m["lost_percent"]))
+    # Reliable QoS repairs random loss; a partition loses what was sent
+    # across it beyond the writers' history (the caller's limit says how much).
+    if m["lost_percent"] > max_lost:
+        problems.append("%s: %.1f%% lost (limit %.0f%%)" % (kind, m["lost_percent"], max_lost))
 for f in r["faults"]:
     if not f["applied"]: problems.append("fault %d (%s) was not applied" % (f["index"], f["kind"]))
     if f["until_s"] is not None and not f["recovered"]:
