@@ -67,3 +67,31 @@ target_link_libraries(ground_world PRIVATE
   hexswarm::transport_dds CLI11::CLI11 hexswarm::warnings)
 
 add_subdirectory(src/drill)  # ground_world drill: network-failure drills
+
+# The sweep (issue 3): grid search, held-out evaluation, shards, figures.
+add_library(hexswarm_sweep
+  src/sweep/sweep_preset.cc
+  src/sweep/sweep_record.cc
+  src/sweep/sweep_plan.cc
+  src/sweep/sweep_store.cc
+  src/sweep/sweep_runner.cc
+  src/sweep/progress.cc
+  src/sweep/stop_signal.cc
+  src/sweep/python_plots.cc
+  src/sweep/map_render.cc
+)
+add_library(hexswarm::sweep ALIAS hexswarm_sweep)
+target_include_directories(hexswarm_sweep PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
+target_compile_definitions(hexswarm_sweep PRIVATE
+  HEXSWARM_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")
+find_package(Threads REQUIRED)
+target_link_libraries(hexswarm_sweep
+  PUBLIC hexswarm::sim
+  PRIVATE hexswarm::config nlohmann_json::nlohmann_json Threads::Threads hexswarm::warnings)
+target_sources(ground_world PRIVATE
+  src/cli/sweep_command.cc
+  src/cli/sweep_merge_command.cc
+  src/cli/plot_command.cc
+)
+target_link_libraries(ground_world PRIVATE hexswarm::sweep)

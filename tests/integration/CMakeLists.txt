@@ -14,3 +14,10 @@ target_link_libraries(hexswarm_cli_tests PRIVATE
   nlohmann_json::nlohmann_json GTest::gtest_main hexswarm::warnings)
 add_dependencies(hexswarm_cli_tests ground_world)
 gtest_discover_tests(hexswarm_cli_tests PROPERTIES LABELS integration)
+
+add_executable(hexswarm_sweep_tests sweep_test.cc)
+target_compile_definitions(hexswarm_sweep_tests PRIVATE
+  GROUND_WORLD_BIN="$<TARGET_FILE:ground_world>")
+target_link_libraries(hexswarm_sweep_tests PRIVATE GTest::gtest_main hexswarm::warnings)
+add_dependencies(hexswarm_sweep_tests ground_world)
+gtest_discover_tests(hexswarm_sweep_tests PROPERTIES LABELS integration)

@@ -10,7 +10,10 @@
 #include "drill_command.h"
 #include "hexswarm/core/errors.h"
 #include "launch_command.h"
+#include "plot_command.h"
 #include "run_command.h"
+#include "sweep_command.h"
+#include "sweep_merge_command.h"
 #include "world_command.h"
 
 int main(int argc, char** argv) {
@@ -18,6 +21,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<hexswarm::cli::Command> commands;
   commands.push_back(hexswarm::cli::MakeRunCommand(&app));
+  commands.push_back(hexswarm::cli::MakeSweepCommand(&app));
+  commands.push_back(hexswarm::cli::MakeSweepMergeCommand(&app));
+  commands.push_back(hexswarm::cli::MakePlotCommand(&app));
   commands.push_back(hexswarm::cli::MakeDrillCommand(&app));
   commands.push_back(hexswarm::cli::MakeWorldCommand(&app));
   commands.push_back(hexswarm::cli::MakeLaunchCommand(&app));

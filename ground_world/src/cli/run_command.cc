@@ -2,10 +2,13 @@
 
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "hexswarm/world/metrics_report.h"
 #include "hexswarm/world/simulation.h"
 #include "scenario_flags.h"
+#include "sweep/map_render.h"
 
 namespace hexswarm::cli {
 namespace {
@@ -13,6 +16,7 @@ namespace {
 struct RunOptions {
   ScenarioFlags scenario;
   bool json = false;
+  std::vector<std::string> render;  // map pictures, .png or .svg
 };
 
 int Run(const RunOptions& options) {
@@ -20,6 +24,7 @@ int Run(const RunOptions& options) {
   Simulation sim(scenario);  // validates the world before anything runs
   const RunMetrics metrics = sim.Run();
   std::cout << (options.json ? MetricsToJson(metrics) + "\n" : MetricsSummary(metrics));
+  sweep::RenderMap(sim, metrics, options.render);
   return 0;
 }
 
@@ -31,6 +36,9 @@ Command MakeRunCommand(CLI::App* parent) {
       "run", "Run one in-process simulation (default: whrnn-src, 40x40 hex, 25 drones)");
   AddScenarioFlags(cmd, &options->scenario);
   cmd->add_flag("--json", options->json, "print the metrics as JSON");
+  cmd->add_option("--render", options->render,
+                  "draw the map of the run (obstacles, visit counts) to FILE.png or "
+                  "FILE.svg; may be repeated");
   return {cmd, [options] { return Run(*options); }};
 }
 

@@ -1,0 +1,199 @@
+#!/usr/bin/env python3
+"""The paper's claims checked on a sweep's held-out environments: medians,
+inter-quartile ranges and paired Wilcoxon signed-rank tests (scipy).
+
+usage: sweep_stats.py SWEEP_DIR   (writes SWEEP_DIR/claims.md and claims.json)
+"""
+import json
+import os
+import sys
+
+import warnings
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sweep_data as sd  # noqa: E402
+
+try:
+    from scipy import stats
+except ImportError:  # the report still has medians and IQRs
+    stats = None
+
+ALPHA = 0.05
+warnings.filterwarnings("ignore", module="scipy")
+
+
+def summary(values):
+    v = np.asarray(values, dtype=float)
+    if v.size == 0:
+        return {"n": 0}
+    q1, med, q3 = np.percentile(v, [25, 50, 75])
+    return {"n": int(v.size), "median": float(med), "q1": float(q1), "q3": float(q3),
+            "iqr": float(q3 - q1), "std": float(v.std(ddof=1)) if v.size > 1 else 0.0}
+
+
+def paired(a_rows, b_rows, metric):
+    """a vs b, paired by environment (seed). 'verdict': a lower, b lower, or n.s."""
+    a, b = sd.by_seed(a_rows, metric), sd.by_seed(b_rows, metric)
+    seeds = sorted(set(a) & set(b))
+    x = np.array([a[s] for s in seeds], dtype=float)
+    y = np.array([b[s] for s in seeds], dtype=float)
+    out = {"a": summary(x), "b": summary(y), "pairs": len(seeds),
+           "a_lower_in": int((x < y).sum()), "p": None}
+    if len(seeds) and stats is not None and np.any(x != y):
+        out["p"] = float(stats.wilcoxon(x, y).pvalue)
+    elif len(seeds):
+        out["p"] = 1.0 if np.all(x == y) else None
+    d = np.median(x - y) if len(seeds) else 0.0
+    out["median_diff"] = float(d)
+    if out["p"] is not None and out["p"] < ALPHA:
+        out["verdict"] = "a lower" if d < 0 or (d == 0 and out["a_lower_in"] > len(seeds) / 2) else "b lower"
+    else:
+        out["verdict"] = "n.s."
+    return out
+
+
+def fmt(s):
+    if not s.get("n"):
+        return "-"
+    return f"{s['median']:.3f} [{s['q1']:.3f}, {s['q3']:.3f}]"
+
+
+def fmt_p(p):
+    return "-" if p is None else (f"{p:.2g}" if p >= 1e-4 else "<1e-4")
+
+
+def table(title, claim_a, claim_b, rows_of, groups, metric, expect="a lower", header="group"):
+    """rows_of(alg, group) -> held-out rows. Returns (markdown, records, tally)."""
+    lines = [f"#### {title}", "",
+             f"| {header} | {claim_a} median [IQR] | {claim_b} median [IQR] | {claim_a} lower in | "
+             f"Wilcoxon p | agrees |", "|---|---|---|---|---|---|"]
+    recs, tally = [], {"agree": 0, "disagree": 0, "n.s.": 0}
+    for g in groups:
+        r = paired(rows_of(claim_a, g), rows_of(claim_b, g), metric)
+        if not r["pairs"]:
+            continue
+        verdict = ("yes" if r["verdict"] == expect else "n.s." if r["verdict"] == "n.s." else "**no**")
+        tally["agree" if verdict == "yes" else "n.s." if verdict == "n.s." else "disagree"] += 1
+        lines.append(f"| {g} | {fmt(r['a'])} | {fmt(r['b'])} | {r['a_lower_in']}/{r['pairs']} | "
+                     f"{fmt_p(r['p'])} | {verdict} |")
+        recs.append({"group": str(g), "a": claim_a, "b": claim_b, **r})
+    lines += ["", f"Tally: {tally['agree']} agree, {tally['disagree']} disagree, "
+              f"{tally['n.s.']} not significant (p >= {ALPHA}).", ""]
+    return "\n".join(lines), recs, tally
+
+
+def variance_table(rows_of, groups, header):
+    lines = ["#### Variance: whrnn-src vs pso (IQR and standard deviation; Brown-Forsythe test)", "",
+             f"| {header} | whrnn-src IQR | pso IQR | whrnn-src std | pso std | Brown-Forsythe p | lower variance |",
+             "|---|---|---|---|---|---|---|"]
+    recs = []
+    for g in groups:
+        a = [r[sd.REEXPLORED] for r in rows_of("whrnn-src", g)]
+        b = [r[sd.REEXPLORED] for r in rows_of("pso", g)]
+        if not a or not b:
+            continue
+        sa, sb = summary(a), summary(b)
+        p = float(stats.levene(a, b, center="median").pvalue) if stats is not None else None
+        who = "whrnn-src" if sa["std"] < sb["std"] else "pso"
+        lines.append(f"| {g} | {sa['iqr']:.3f} | {sb['iqr']:.3f} | {sa['std']:.3f} | {sb['std']:.3f} | "
+                     f"{fmt_p(p)} | {who}{'' if p is not None and p < ALPHA else ' (n.s.)'} |")
+        recs.append({"group": str(g), "whrnn": sa, "pso": sb, "p": p})
+    return "\n".join(lines + [""]), recs
+
+
+def ordering(rows, phase, grid, drones):
+    lines = [f"#### Ordering of medians ({phase})", "", "| drones | lowest → highest median re-explored |",
+             "|---|---|"]
+    for d in drones:
+        meds = []
+        for a in sd.ALGORITHMS:
+            v = [r[sd.REEXPLORED] for r in sd.select(rows, phase=phase, algorithm=a, drones=d,
+                                                    width=grid[0], height=grid[1])]
+            if v:
+                meds.append((float(np.median(v)), a))
+        lines.append(f"| {d} | " + " < ".join(f"{a} ({m:.2f})" for m, a in sorted(meds)) + " |")
+    return "\n".join(lines + [""])
+
+
+def main(argv):
+    if len(argv) != 2:
+        sys.exit(__doc__)
+    sweep_dir = argv[1]
+    rows = sd.load(sweep_dir)
+    grid, drones = sd.drone_study(rows)
+    d50, grids = sd.grid_study(rows)
+    out = [f"# Claims checked on `{sweep_dir}`", "",
+           "Average re-explored cells = redundant_visits / free_cells (re-visits per free cell). "
+           "Held-out environments only; every comparison is paired by environment (seed) and "
+           "tested with the Wilcoxon signed-rank test (two-sided). Cells: median [Q1, Q3].", ""]
+    record = {}
+
+    def on_grid(phase):
+        return lambda alg, d: sd.select(rows, phase=phase, algorithm=alg, drones=d,
+                                        width=grid[0], height=grid[1])
+
+    sections = [
+        ("1. whrnn-src re-explores fewer cells than pso at every drone count "
+         f"({grid[0]}x{grid[1]})", "whrnn-src", "pso", on_grid("heldout"), drones, sd.REEXPLORED),
+        ("1b. ... and steps to full coverage", "whrnn-src", "pso", on_grid("heldout"), drones, sd.STEPS),
+        ("2a. hex beats square at the paper's sizes: hrnn-src (hex) vs qrnn-src (square), each "
+         "with its chosen parameters", "hrnn-src", "qrnn-src", on_grid("heldout"), drones, sd.REEXPLORED),
+        ("3. short-range communication helps: qrnn-src vs qrnn", "qrnn-src", "qrnn",
+         on_grid("heldout"), drones, sd.REEXPLORED),
+        ("4. the weighting helps: whrnn-src vs hrnn-src", "whrnn-src", "hrnn-src",
+         on_grid("heldout"), drones, sd.REEXPLORED),
+        ("6. the ordering survives MTBF = 3: whrnn-src vs pso with failures", "whrnn-src", "pso",
+         on_grid("heldout_mtbf"), drones, sd.REEXPLORED),
+    ]
+    for title, a, b, rows_of, groups, metric in sections:
+        md, recs, tally = table(title, a, b, rows_of, groups, metric, header="drones")
+        out.append(md)
+        record[title] = {"rows": recs, "tally": tally}
+
+    sub = sd.select(rows, phase="heldout_subarea")
+    if sub:
+        groups = [(d, k) for d in sorted({r["drones"] for r in sub})
+                  for k in sorted({r["subarea"] for r in sub})]
+        md, recs, tally = table(
+            "2b. hex vs square at equal subarea cell counts (k×k cells on both grids; best "
+            "parameters for that k)", "hrnn-src", "qrnn-src",
+            lambda alg, g: sd.select(sub, algorithm=alg, drones=g[0], subarea=g[1]),
+            groups, sd.REEXPLORED, header="(drones, k)")
+        out.append(md)
+        record["2b"] = {"rows": recs, "tally": tally}
+
+    md, recs = variance_table(on_grid("heldout"), drones, "drones")
+    out.append("### 5. Lower variance than pso\n\n" + md)
+    record["5"] = recs
+    if grids:
+        def on_size(alg, g):
+            return sd.select(rows, phase="heldout", algorithm=alg, drones=d50, width=g[0], height=g[1])
+        md, recs = variance_table(on_size, grids, "grid")
+        out.append(md)
+        record["5 grid"] = recs
+        md, recs, tally = table(f"7. the trend with grid size at {d50} drones: whrnn-src vs pso",
+                                "whrnn-src", "pso", on_size, grids, sd.REEXPLORED, header="grid")
+        out.append(md)
+        record["7"] = {"rows": recs, "tally": tally}
+        if stats is not None:
+            lines = ["Spearman correlation of grid cells with re-explored cells (held out):", ""]
+            for a in ("whrnn-src", "pso"):
+                pts = [(g[0] * g[1], r[sd.REEXPLORED]) for g in grids for r in on_size(a, g)]
+                if len(pts) > 2:
+                    rho, p = stats.spearmanr([x for x, _ in pts], [y for _, y in pts])
+                    lines.append(f"- {a}: rho = {rho:.2f}, p = {fmt_p(float(p))}")
+            out.append("\n".join(lines + [""]))
+    out.append(ordering(rows, "heldout", grid, drones))
+    if sd.select(rows, phase="heldout_mtbf"):
+        out.append(ordering(rows, "heldout_mtbf", grid, drones))
+    with open(os.path.join(sweep_dir, "claims.md"), "w") as f:
+        f.write("\n".join(out))
+    with open(os.path.join(sweep_dir, "claims.json"), "w") as f:
+        json.dump(record, f, indent=1)
+    print(f"claims in {os.path.join(sweep_dir, 'claims.md')}")
+
+
+if __name__ == "__main__":
+    main(sys.argv)

@@ -1,0 +1,31 @@
+#include "plot_command.h"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "hexswarm/core/errors.h"
+#include "sweep/python_plots.h"
+#include "sweep/sweep_store.h"
+
+namespace hexswarm::cli {
+
+Command MakePlotCommand(CLI::App* parent) {
+  auto dir = std::make_shared<std::string>();
+  CLI::App* cmd = parent->add_subcommand(
+      "plot", "Draw a complete sweep's figures (PNG, SVG) and its claims report");
+  cmd->add_option("--sweep", *dir, "the sweep's output directory")->required();
+  return {cmd, [dir] {
+            const auto csv = std::filesystem::path(*dir) / sweep::kRunsCsv;
+            if (!std::filesystem::exists(csv)) {
+              throw Error(csv.string() + " not found: the sweep is not complete");
+            }
+            sweep::DrawSweepFigures(*dir);
+            std::cout << "figures in " << *dir << "/figures, claims in " << *dir
+                      << "/claims.md\n";
+            return 0;
+          }};
+}
+
+}  // namespace hexswarm::cli

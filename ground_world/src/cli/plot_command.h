@@ -1,0 +1,13 @@
+// `ground_world plot`: the figures and claims report of a finished sweep.
+#ifndef HEXSWARM_GROUND_WORLD_CLI_PLOT_COMMAND_H_
+#define HEXSWARM_GROUND_WORLD_CLI_PLOT_COMMAND_H_
+
+#include "command.h"
+
+namespace hexswarm::cli {
+
+Command MakePlotCommand(CLI::App* parent);
+
+}  // namespace hexswarm::cli
+
+#endif  // HEXSWARM_GROUND_WORLD_CLI_PLOT_COMMAND_H_

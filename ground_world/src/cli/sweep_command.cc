@@ -1,0 +1,103 @@
+#include "sweep_command.h"
+
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "hexswarm/core/errors.h"
+#include "sweep/python_plots.h"
+#include "sweep/stop_signal.h"
+#include "sweep/sweep_runner.h"
+
+namespace hexswarm::cli {
+namespace {
+
+struct SweepCommandOptions {
+  std::string preset = "quick";
+  std::string out;
+  std::string shard = "1/1";
+  int jobs = 0;
+  bool resume = false;
+  bool no_plots = false;
+  bool quiet = false;
+};
+
+void ParseShard(const std::string& text, int* index, int* count) {
+  const auto slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used = 0;
+    *index = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("index");
+    const std::string n = text.substr(slash + 1);
+    *count = std::stoi(n, &used);
+    if (used != n.size()) throw std::invalid_argument("count");
+  } catch (const std::exception&) {
+    throw ConfigError("shard", "'" + text + "'", "i/N with 1 <= i <= N");
+  }
+  if (*count < 1 || *index < 1 || *index > *count) {
+    throw ConfigError("shard", "'" + text + "'", "i/N with 1 <= i <= N");
+  }
+}
+
+int RunSweepCommand(const SweepCommandOptions& o) {
+  const sweep::SweepPlan plan(sweep::GetPreset(o.preset));
+  sweep::SweepOptions options;
+  options.out_dir = o.out.empty() ? "sweep-" + o.preset : o.out;
+  options.jobs = o.jobs;
+  options.resume = o.resume;
+  options.progress = !o.quiet;
+  ParseShard(o.shard, &options.shard_index, &options.shard_count);
+  if (o.jobs < 0) throw ConfigError("jobs", std::to_string(o.jobs), "0 (every core) or more");
+
+  sweep::SweepOutcome outcome;
+  {
+    const sweep::StopSignal stop;
+    outcome = sweep::RunSweep(plan, options, stop.flag(), &std::cerr);
+  }
+  switch (outcome.status) {
+    case sweep::SweepStatus::kInterrupted:
+      std::cerr << "sweep interrupted: " << outcome.already_done + outcome.ran << " of "
+                << outcome.total_runs << " runs are in " << options.out_dir
+                << "/runs.partial.csv; continue with the same command and --resume\n";
+      return 130;
+    case sweep::SweepStatus::kFailed:
+      std::cerr << "sweep incomplete: " << outcome.failed << " runs failed (see "
+                << options.out_dir << "/failures.log); the others are kept, "
+                << "--resume retries the failed ones\n";
+      return 1;
+    case sweep::SweepStatus::kComplete:
+      break;
+  }
+  std::cout << "sweep complete: " << outcome.total_runs << " runs (" << outcome.ran
+            << " in this session, " << outcome.seconds << " s); " << options.out_dir
+            << "/runs.csv, " << options.out_dir << "/chosen.json\n";
+  if (options.shard_count > 1) {
+    std::cout << "shard " << options.shard_index << "/" << options.shard_count
+              << " done; combine the shards with ground_world sweep-merge\n";
+  } else if (!o.no_plots) {
+    sweep::DrawSweepFigures(options.out_dir);
+    std::cout << "figures in " << options.out_dir << "/figures, claims in "
+              << options.out_dir << "/claims.md\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command MakeSweepCommand(CLI::App* parent) {
+  auto o = std::make_shared<SweepCommandOptions>();
+  CLI::App* cmd = parent->add_subcommand(
+      "sweep", "Grid search and held-out evaluation of the paper's Table 1 (Figs. 7-9)");
+  cmd->add_option("--preset", o->preset, "tiny, quick, reduced, paper or full")
+      ->check(CLI::IsMember({"tiny", "quick", "reduced", "paper", "full"}));
+  cmd->add_option("--out", o->out, "output directory (default sweep-<preset>)");
+  cmd->add_option("--jobs", o->jobs, "worker threads (0: every core)");
+  cmd->add_option("--shard", o->shard, "run shard i of N (i/N), merged by sweep-merge");
+  cmd->add_flag("--resume", o->resume, "continue a sweep in --out without redoing runs");
+  cmd->add_flag("--no-plots", o->no_plots, "do not draw the figures at the end");
+  cmd->add_flag("--quiet", o->quiet, "no progress output");
+  return {cmd, [o] { return RunSweepCommand(*o); }};
+}
+
+}  // namespace hexswarm::cli
