@@ -12,4 +12,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libcli11-dev nlohmann-json3-dev libfmt-dev \
   libfastrtps-dev libfastcdr-dev fastddsgen cyclonedds-dev cyclonedds-tools \
   python3 python3-matplotlib python3-numpy python3-scipy \
-  libxml2-utils iproute2 procps
+  libxml2-utils iproute2 procps \
+  nftables podman runc netavark aardvark-dns util-linux podman-compose

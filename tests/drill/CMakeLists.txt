@@ -33,3 +33,8 @@ foreach(_hosts netns podman)
     endforeach()
   endforeach()
 endforeach()
+
+# deploy/compose.yaml, run by podman-compose on this machine (scratch image).
+add_test(NAME drill_compose_smoke
+  COMMAND ${CMAKE_SOURCE_DIR}/deploy/podman/compose-smoke.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(drill_compose_smoke PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 240)

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Runs deploy/compose.yaml (a world and 4 agents, mixed vendors, real time)
+# with podman-compose on this machine: builds localhost/hexswarm:latest FROM
+# the scratch CI image with BUILD_DIR's binaries and deploy/container_qos/,
+# runs until the world ends, prints its JSON, and removes the containers and
+# network whatever happens.
+#
+#   compose-smoke.sh BUILD_DIR [WORK_DIR]
+set -euo pipefail
+if [ "$(id -u)" -ne 0 ]; then echo "SKIPPED: needs root"; exit 77; fi
+for tool in podman runc podman-compose; do
+  command -v "$tool" >/dev/null || { echo "SKIPPED: $tool is not installed (deploy/install_deps.sh)"; exit 77; }
+done
+HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+build="$(cd "$1" && pwd)"
+work="${2:-$(mktemp -d /tmp/hexswarm-compose.XXXXXX)}"
+mkdir -p "$work"
+export CONTAINERS_CONF="$HERE/containers.conf"
+ROOT="${HEXSWARM_PODMAN_ROOT:-/var/tmp/hexswarm-podman}"
+export CONTAINERS_STORAGE_CONF="$ROOT/storage.conf"
+"$HERE/hexswarm-podman" image --run hxcompose   # the scratch image and storage.conf
+project="hx$$"
+
+# shellcheck disable=SC2317  # called by the trap
+cleanup() {
+  podman-compose -p "$project" -f "$work/compose.yaml" -f "$work/compose.ci.yaml" down >/dev/null 2>&1 || true
+  podman network rm -f "${project}_swarm" >/dev/null 2>&1 || true
+}
+trap cleanup EXIT
+
+ctx="$work/image"
+mkdir -p "$ctx/bin" "$ctx/qos"
+cp "$build/ground_world/ground_world" "$build/drone_agent/drone_agent" "$ctx/bin/"
+cp "$HERE/../container_qos/"*.xml "$HERE/../../qos_profiles/hexswarm_qos.yaml" "$ctx/qos/"
+printf '%s\n' 'FROM localhost/hexswarm-scratch:1' 'COPY bin/ /usr/local/bin/' \
+  'COPY qos/ /usr/local/share/hexswarm/qos_container/' > "$ctx/Containerfile"
+podman build -q -t localhost/hexswarm:latest "$ctx" >/dev/null
+
+cp "$HERE/../compose.yaml" "$HERE/compose.ci.yaml" "$work/"
+
+rc=0
+(cd "$work" && timeout 180 podman-compose -p "$project" -f compose.yaml -f compose.ci.yaml up \
+   --abort-on-container-exit --exit-code-from world) > "$work/compose.log" 2>&1 || rc=$?
+echo "compose exit: $rc; log: $work/compose.log"
+grep -E '^\s*"(finished|steps|redundant_visits|trajectory_hash)"' "$work/compose.log" || true
+[ "$rc" -eq 0 ] || exit "$rc"
+grep -qE '^\s*"finished": true' "$work/compose.log" || { echo "FAIL: the world did not finish"; exit 1; }
+echo "OK: the compose run finished"
