@@ -11,11 +11,7 @@
 namespace hexswarm::sweep {
 namespace {
 
-std::string Num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+std::string Num(double v) { return FormatNumber(v); }
 
 struct Score {
   double sum = 0;

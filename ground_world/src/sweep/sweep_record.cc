@@ -9,11 +9,7 @@
 namespace hexswarm::sweep {
 namespace {
 
-std::string Num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+std::string Num(double v) { return FormatNumber(v); }
 
 std::string Opt(const std::optional<double>& v) { return v ? Num(*v) : ""; }
 
@@ -134,6 +130,12 @@ bool ParseRow(const std::string& line, RunRow* row) {
   }
   row->line = line;
   return true;
+}
+
+std::string FormatNumber(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
 }
 
 double Reexplored(std::uint64_t redundant_visits, int free_cells) {

@@ -62,6 +62,9 @@ bool ParseRow(const std::string& line, RunRow* row);
 // cell, redundant_visits / free_cells.
 double Reexplored(std::uint64_t redundant_visits, int free_cells);
 
+// A number as the CSV and the loader's overrides write it (%.10g).
+std::string FormatNumber(double v);
+
 // Canonical order of rows: cell, phase, parameter set, seed.
 bool RowLess(const RunRow& a, const RunRow& b);
 
