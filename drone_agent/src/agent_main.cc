@@ -35,6 +35,7 @@ struct AgentFlags {
   std::string mode = "lockstep";
   hexswarm::RunNaming naming;
   bool verbose = false;
+  bool rejoin = false;
 };
 
 int RunAgent(const AgentFlags& flags) {
@@ -45,6 +46,7 @@ int RunAgent(const AgentFlags& flags) {
   }
   hexswarm::AgentNodeOptions options;
   options.mode = hexswarm::ParseRunMode(flags.mode);
+  options.rejoin = flags.rejoin;
   std::string vendor;
   try {
     vendor = hexswarm::ResolveVendor(flags.dds);
@@ -90,6 +92,8 @@ int main(int argc, char** argv) {
                  "partition names of this run (default: those of hexswarm_qos.yaml)");
   app.add_option("--qos-dir", flags.naming.qos_dir, "the qos_profiles directory");
   app.add_flag("--verbose", flags.verbose, "print the drop counts at the end");
+  app.add_flag("--rejoin", flags.rejoin,
+               "restarted agent: get the map back from the peers (resync) and number messages after the step");
   hexswarm::cli::AddScenarioFlags(&app, &flags.scenario);
   try {
     app.parse(argc, argv);

@@ -11,6 +11,11 @@ target_link_libraries(drill_unit_tests PRIVATE
   hexswarm::drill GTest::gtest_main hexswarm::warnings)
 gtest_discover_tests(drill_unit_tests PROPERTIES LABELS unit)
 
+# A restarted agent gets its map back from its peers (DroneAgent::Rejoin).
+add_executable(rejoin_test rejoin_test.cc)
+target_link_libraries(rejoin_test PRIVATE hexswarm::core GTest::gtest_main hexswarm::warnings)
+gtest_discover_tests(rejoin_test PROPERTIES LABELS unit)
+
 # The CI drill set: >= 30% loss, a partition into halves that heals, a kill -9
 # with restart; for both vendors, on namespaces and on podman containers.
 set(_drills ${CMAKE_SOURCE_DIR}/deploy/drills)

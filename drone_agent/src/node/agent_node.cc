@@ -25,7 +25,9 @@ AgentNode::AgentNode(const Grid& grid, const AgentParams& params, DroneId id, in
       link_(link),
       options_(options),
       log_(log),
-      gatherer_(id, options.mode == RunMode::kLockstep) {}
+      gatherer_(id, options.mode == RunMode::kLockstep) {
+  if (options.rejoin) agent_.Rejoin();
+}
 
 void AgentNode::Beat(Step step, AgentState state, bool force) {
   const auto now = Clock::now();

@@ -227,6 +227,10 @@ class Runner {
     std::vector<std::string> argv = {options_.drone_agent, "--id", std::to_string(agent), "--dds", vendor,
                                      "--mode", "realtime", "--qos-dir", tool_.QosDir(host)};
     for (const auto& a : ScenarioArgs()) argv.push_back(a);
+    // A restarted agent gets its map back from its peers (resync), never
+    // from the world, and numbers its messages after the current step.
+    if (incarnation > 0) argv.push_back("--rejoin");
+    argv.push_back("--verbose");
     pids_[host] = tool_.Start(host, argv, options_.work_dir + "/" + host + ".log");
   }
 

@@ -76,6 +76,13 @@ class DroneAgent {
   // checked and refused ones are counted in drops(); our own are ignored.
   StepOutput Act(const Observation& obs, const Inbox& inbox);
 
+  // A restarted drone (its process killed and started again) knows nothing
+  // of the map. From its next step on it numbers its messages after that step
+  // (its predecessor sent at most one of each per step, so its peers never
+  // drop them as stale) and its first map delta asks the neighbours in range
+  // to resend all they learned (resync_since = 0), as after a link failure.
+  void Rejoin() { rejoin_ = true; }
+
   DroneId id() const { return id_; }
   const DroneMap& map() const { return map_; }
   DroneState state() const { return state_; }
@@ -98,7 +105,7 @@ class DroneAgent {
   void Learn(CellIndex c, CellState s, bool own);
   void Sense(const Observation& obs);
   bool ExploreStep(Decision* out);
-  std::optional<MapDelta> ComposeDelta(bool recovered);
+  std::optional<MapDelta> ComposeDelta();
   Intent ComposeIntent(const Decision& d) const;
 
   const Grid* grid_;
@@ -120,7 +127,9 @@ class DroneAgent {
   std::vector<CellIndex> goals_;
 
   bool link_up_ = true;
+  bool rejoin_ = false;
   Step down_since_ = -1;
+  bool resync_pending_ = false;  // back from an outage, not yet asked
   Step resync_asked_ = -1;  // earliest step a neighbour asked us to resend
   std::vector<LogEntry> log_;
   std::size_t sent_upto_ = 0;

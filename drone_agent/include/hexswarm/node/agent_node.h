@@ -32,6 +32,8 @@ struct AgentNodeOptions {
   std::chrono::milliseconds tick_timeout{60000};    // between ticks
   std::chrono::milliseconds gather_timeout{10000};  // lockstep: last step's messages
   std::chrono::milliseconds heartbeat_period{1000};
+  // A restarted agent: DroneAgent::Rejoin (its map back from its peers).
+  bool rejoin = false;
 };
 
 struct AgentNodeResult {
