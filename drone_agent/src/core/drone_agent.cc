@@ -209,7 +209,7 @@ bool DroneAgent::ExploreStep(Decision* out) {
   return true;
 }
 
-std::optional<MapDelta> DroneAgent::ComposeDelta() {
+std::optional<MapDelta> DroneAgent::ComposeDelta(bool recovered) {
   MapDelta delta;
   for (std::size_t i = sent_upto_; i < log_.size(); ++i) {
     if (log_[i].own || params_.relay) {
@@ -237,13 +237,12 @@ std::optional<MapDelta> DroneAgent::ComposeDelta() {
     resync_asked_ = -1;
   }
   sent_upto_ = log_.size();
-  if (delta.cells.empty() && !resync_pending_) return std::nullopt;
+  if (delta.cells.empty() && !recovered) return std::nullopt;
   delta.sender = id_;
   delta.sequence = delta_seq_++;
   delta.step = step_;
   delta.sender_cell = position_;
-  delta.resync_since = resync_pending_ ? down_since_ : -1;
-  resync_pending_ = false;
+  delta.resync_since = recovered ? down_since_ : -1;
   return delta;
 }
 
@@ -273,17 +272,14 @@ StepOutput DroneAgent::Act(const Observation& obs, const Inbox& inbox) {
     link_up_ = false;  // so that this step "recovers" and asks for a resync
     down_since_ = 0;
   }
-  // qrnn communicates only in the moving state: what reaches a drone while
-  // it explores is not heard.
-  const bool listening =
-      !params_.silent_while_exploring || state_ != DroneState::kExploring;
+  bool recovered = false;
   if (!obs.link_up) {
     if (link_up_) down_since_ = step_;  // what arrives now is lost
     link_up_ = false;
   } else {
-    if (!link_up_) resync_pending_ = true;
+    recovered = !link_up_;
     link_up_ = true;
-    if (listening) ProcessInbox(inbox);
+    ProcessInbox(inbox);
   }
   Sense(obs);
 
@@ -300,13 +296,16 @@ StepOutput DroneAgent::Act(const Observation& obs, const Inbox& inbox) {
 
   StepOutput out;
   out.move = Move{id_, step_, decision.next};
-  const bool talking =
-      !params_.silent_while_exploring || state_ != DroneState::kExploring;
-  if (!link_up_ || !talking) return out;
-  if (params_.map_sharing) out.delta = ComposeDelta();
-  Intent intent = ComposeIntent(decision);
-  intent.sequence = intent_seq_++;
-  out.intent = intent;
+  if (!link_up_) return out;
+  if (params_.map_sharing) out.delta = ComposeDelta(recovered);
+  // qrnn communicates only in the moving state; the others every step.
+  const bool send_intent =
+      params_.algorithm != Algorithm::kQrnn || state_ != DroneState::kExploring;
+  if (send_intent) {
+    Intent intent = ComposeIntent(decision);
+    intent.sequence = intent_seq_++;
+    out.intent = intent;
+  }
   return out;
 }
 
