@@ -18,7 +18,8 @@ const std::set<std::string>& TopKeys() {
       "algorithm", "grid",     "width",          "height",      "subarea",
       "drones",    "obstacles", "radius",        "relay",       "alpha",
       "beta",      "mtbf",     "mttr",           "seed",        "max_steps",
-      "endgame_factor", "map_sharing", "weighted", "endgame_bidding",
+      "endgame_factor", "map_sharing", "silent_while_exploring", "weighted",
+      "endgame_bidding",
       "decision_delay", "pso"};
   return *keys;
 }
@@ -170,6 +171,9 @@ Scenario Build(const YAML::Node& root) {
     s.agent.endgame_factor = NonNegative(n, "endgame_factor");
   }
   if (const auto n = root["map_sharing"]) s.agent.map_sharing = Bool(n, "map_sharing");
+  if (const auto n = root["silent_while_exploring"]) {
+    s.agent.silent_while_exploring = Bool(n, "silent_while_exploring");
+  }
   if (const auto n = root["weighted"]) s.agent.weighted = Bool(n, "weighted");
   if (const auto n = root["endgame_bidding"]) {
     s.agent.endgame_bidding = Bool(n, "endgame_bidding");
@@ -254,6 +258,7 @@ std::vector<std::pair<std::string, std::string>> DescribeScenario(const Scenario
       {"max_steps", std::to_string(s.max_steps)},
       {"endgame_factor", Num(a.endgame_factor)},
       {"map_sharing", b(a.map_sharing)},
+      {"silent_while_exploring", b(a.silent_while_exploring)},
       {"weighted", b(a.weighted)},
       {"endgame_bidding", b(a.endgame_bidding)},
       {"decision_delay", b(a.decision_delay)},

@@ -39,7 +39,9 @@ TEST(ScenarioLoader, GridFollowsTheAlgorithmUnlessSet) {
   EXPECT_EQ(LoadScenarioFromText("algorithm: qrnn\ngrid: hex", {}).grid.kind,
             GridKind::kHex);
   const Scenario q = LoadScenarioFromText("algorithm: qrnn", {});
-  EXPECT_FALSE(q.agent.map_sharing);
+  EXPECT_TRUE(q.agent.map_sharing);
+  EXPECT_TRUE(q.agent.silent_while_exploring);
+  EXPECT_FALSE(LoadScenarioFromText("algorithm: qrnn-src", {}).agent.silent_while_exploring);
   EXPECT_FALSE(q.agent.weighted);
 }
 

@@ -46,7 +46,10 @@ GridKind DefaultGrid(Algorithm a) {
 
 void ApplyAlgorithmDefaults(AgentParams* p) {
   const Algorithm a = p->algorithm;
-  p->map_sharing = a != Algorithm::kQrnn;
+  // qrnn shares maps and intents, but only in the moving state; the -src
+  // variants add short-range sharing while exploring (the paper's SRC).
+  p->map_sharing = true;
+  p->silent_while_exploring = a == Algorithm::kQrnn;
   p->weighted = a == Algorithm::kWhrnnSrc;
   p->endgame_bidding = a == Algorithm::kWhrnnSrc;
   p->decision_delay = a == Algorithm::kWhrnnSrc;

@@ -209,7 +209,7 @@ bool DroneAgent::ExploreStep(Decision* out) {
   return true;
 }
 
-std::optional<MapDelta> DroneAgent::ComposeDelta(bool recovered) {
+std::optional<MapDelta> DroneAgent::ComposeDelta() {
   MapDelta delta;
   for (std::size_t i = sent_upto_; i < log_.size(); ++i) {
     if (log_[i].own || params_.relay) {
@@ -237,12 +237,13 @@ std::optional<MapDelta> DroneAgent::ComposeDelta(bool recovered) {
     resync_asked_ = -1;
   }
   sent_upto_ = log_.size();
-  if (delta.cells.empty() && !recovered) return std::nullopt;
+  if (delta.cells.empty() && !resync_pending_) return std::nullopt;
   delta.sender = id_;
   delta.sequence = delta_seq_++;
   delta.step = step_;
   delta.sender_cell = position_;
-  delta.resync_since = recovered ? down_since_ : -1;
+  delta.resync_since = resync_pending_ ? down_since_ : -1;
+  resync_pending_ = false;
   return delta;
 }
 
@@ -272,14 +273,17 @@ StepOutput DroneAgent::Act(const Observation& obs, const Inbox& inbox) {
     link_up_ = false;  // so that this step "recovers" and asks for a resync
     down_since_ = 0;
   }
-  bool recovered = false;
+  // qrnn communicates only in the moving state: what reaches a drone while
+  // it explores is not heard.
+  const bool listening =
+      !params_.silent_while_exploring || state_ != DroneState::kExploring;
   if (!obs.link_up) {
     if (link_up_) down_since_ = step_;  // what arrives now is lost
     link_up_ = false;
   } else {
-    recovered = !link_up_;
+    if (!link_up_) resync_pending_ = true;
     link_up_ = true;
-    ProcessInbox(inbox);
+    if (listening) ProcessInbox(inbox);
   }
   Sense(obs);
 
@@ -296,16 +300,13 @@ StepOutput DroneAgent::Act(const Observation& obs, const Inbox& inbox) {
 
   StepOutput out;
   out.move = Move{id_, step_, decision.next};
-  if (!link_up_) return out;
-  if (params_.map_sharing) out.delta = ComposeDelta(recovered);
-  // qrnn communicates only in the moving state; the others every step.
-  const bool send_intent =
-      params_.algorithm != Algorithm::kQrnn || state_ != DroneState::kExploring;
-  if (send_intent) {
-    Intent intent = ComposeIntent(decision);
-    intent.sequence = intent_seq_++;
-    out.intent = intent;
-  }
+  const bool talking =
+      !params_.silent_while_exploring || state_ != DroneState::kExploring;
+  if (!link_up_ || !talking) return out;
+  if (params_.map_sharing) out.delta = ComposeDelta();
+  Intent intent = ComposeIntent(decision);
+  intent.sequence = intent_seq_++;
+  out.intent = intent;
   return out;
 }
 

@@ -37,6 +37,7 @@ struct AgentParams {
   // ApplyAlgorithmDefaults); they are separate so that tests and ablations
   // can switch one off.
   bool map_sharing = true;        // short-range map deltas
+  bool silent_while_exploring = false;  // qrnn: talk and listen only when moving
   bool weighted = true;           // the -beta * W / size term
   bool endgame_bidding = true;    // assignment once few cells are left
   bool decision_delay = true;     // timestamp mechanism against deadlock
@@ -48,8 +49,8 @@ struct AgentParams {
 // and qrnn-src; hex for hrnn-src and whrnn-src.
 GridKind DefaultGrid(Algorithm a);
 
-// Sets map_sharing, weighted, endgame_bidding and decision_delay to what the
-// algorithm defines.
+// Sets map_sharing, silent_while_exploring, weighted, endgame_bidding and
+// decision_delay to what the algorithm defines.
 void ApplyAlgorithmDefaults(AgentParams* p);
 
 }  // namespace hexswarm

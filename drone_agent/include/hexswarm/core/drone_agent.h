@@ -105,7 +105,7 @@ class DroneAgent {
   void Learn(CellIndex c, CellState s, bool own);
   void Sense(const Observation& obs);
   bool ExploreStep(Decision* out);
-  std::optional<MapDelta> ComposeDelta(bool recovered);
+  std::optional<MapDelta> ComposeDelta();
   Intent ComposeIntent(const Decision& d) const;
 
   const Grid* grid_;
@@ -129,6 +129,7 @@ class DroneAgent {
   bool link_up_ = true;
   bool rejoin_ = false;
   Step down_since_ = -1;
+  bool resync_pending_ = false;  // back from an outage, not yet asked
   Step resync_asked_ = -1;  // earliest step a neighbour asked us to resend
   std::vector<LogEntry> log_;
   std::size_t sent_upto_ = 0;

@@ -5,7 +5,7 @@
 //
 // Keys: algorithm, grid, width, height, subarea, drones, obstacles, radius,
 // relay, alpha, beta, mtbf, mttr, seed, max_steps, endgame_factor,
-// map_sharing, weighted, endgame_bidding, decision_delay, and the map pso
+// map_sharing, silent_while_exploring, weighted, endgame_bidding, decision_delay, and the map pso
 // with inertia, cognitive, social, max_speed, cone_degrees.
 #ifndef HEXSWARM_WORLD_SCENARIO_LOADER_H_
 #define HEXSWARM_WORLD_SCENARIO_LOADER_H_
