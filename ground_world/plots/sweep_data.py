@@ -4,6 +4,7 @@ Average re-explored cells, everywhere: redundant_visits / free_cells, the
 re-visits per free cell (column reexplored_per_cell)."""
 import csv
 import os
+import sys
 from collections import defaultdict
 
 ALGORITHMS = ["pso", "qrnn", "qrnn-src", "hrnn-src", "whrnn-src"]
@@ -16,8 +17,13 @@ LABELS = {REEXPLORED: "average re-explored cells\n(re-visits per free cell)",
 
 
 def load(sweep_dir):
+    """runs.csv of a complete sweep, else the rows so far (runs.partial.csv)."""
     rows = []
-    with open(os.path.join(sweep_dir, "runs.csv"), newline="") as f:
+    path = os.path.join(sweep_dir, "runs.csv")
+    if not os.path.exists(path):
+        path = os.path.join(sweep_dir, "runs.partial.csv")
+        print(f"warning: {sweep_dir} is not complete; using the rows so far", file=sys.stderr)
+    with open(path, newline="") as f:
         for r in csv.DictReader(f):
             for k in ("width", "height", "drones", "steps", "free_cells", "subarea", "seed",
                       "redundant_visits", "max_steps"):

@@ -17,9 +17,13 @@ Command MakePlotCommand(CLI::App* parent) {
       "plot", "Draw a complete sweep's figures (PNG, SVG) and its claims report");
   cmd->add_option("--sweep", *dir, "the sweep's output directory")->required();
   return {cmd, [dir] {
-            const auto csv = std::filesystem::path(*dir) / sweep::kRunsCsv;
-            if (!std::filesystem::exists(csv)) {
-              throw Error(csv.string() + " not found: the sweep is not complete");
+            const auto dir_path = std::filesystem::path(*dir);
+            if (!std::filesystem::exists(dir_path / sweep::kRunsCsv)) {
+              if (!std::filesystem::exists(dir_path / sweep::kPartialCsv)) {
+                throw Error("no sweep in " + *dir + " (no runs.csv)");
+              }
+              std::cerr << "ground_world plot: " << *dir
+                        << " is not complete; drawing the runs finished so far\n";
             }
             sweep::DrawSweepFigures(*dir);
             std::cout << "figures in " << *dir << "/figures, claims in " << *dir

@@ -20,7 +20,23 @@ struct SweepCommandOptions {
   bool resume = false;
   bool no_plots = false;
   bool quiet = false;
+  bool plan = false;
 };
+
+// --plan: the runs of each cell of the shard, as CSV, without running them.
+int PrintPlan(const sweep::SweepPlan& plan, int index, int count) {
+  std::cout << "cell,algorithm,drones,width,height,parameter_sets,runs\n";
+  int total = 0;
+  for (int c : plan.ShardCells(index, count)) {
+    const sweep::CellSpec& cell = plan.cell(c);
+    std::cout << sweep::CellName(cell) << "," << ToString(cell.algorithm) << ","
+              << cell.drones << "," << cell.width << "," << cell.height << ","
+              << plan.param_sets(c).size() << "," << plan.RunsOfCell(c) << "\n";
+    total += plan.RunsOfCell(c);
+  }
+  std::cerr << total << " runs\n";
+  return 0;
+}
 
 void ParseShard(const std::string& text, int* index, int* count) {
   const auto slash = text.find('/');
@@ -49,6 +65,7 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   options.progress = !o.quiet;
   ParseShard(o.shard, &options.shard_index, &options.shard_count);
   if (o.jobs < 0) throw ConfigError("jobs", std::to_string(o.jobs), "0 (every core) or more");
+  if (o.plan) return PrintPlan(plan, options.shard_index, options.shard_count);
 
   sweep::SweepOutcome outcome;
   {
@@ -97,6 +114,7 @@ Command MakeSweepCommand(CLI::App* parent) {
   cmd->add_flag("--resume", o->resume, "continue a sweep in --out without redoing runs");
   cmd->add_flag("--no-plots", o->no_plots, "do not draw the figures at the end");
   cmd->add_flag("--quiet", o->quiet, "no progress output");
+  cmd->add_flag("--plan", o->plan, "print the runs of each cell (CSV) and run nothing");
   return {cmd, [o] { return RunSweepCommand(*o); }};
 }
 
