@@ -1,6 +1,7 @@
 // ground_world sweep end to end on the tiny preset: the CSV, resume, shards
 // and merge, the figures and the map pictures.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -66,7 +67,10 @@ bool HaveMatplotlib() {
 class SweepTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ = new fs::path(fs::path(::testing::TempDir()) / "hexswarm_sweep_test");
+    // One directory per process: ctest -j runs the tests of this suite in
+    // parallel processes.
+    root_ = new fs::path(fs::path(::testing::TempDir()) /
+                         ("hexswarm_sweep_test_" + std::to_string(getpid())));
     fs::remove_all(*root_);
     fs::create_directories(*root_);
     full_ = Gw("sweep --preset tiny --jobs 2 --no-plots --out " + Dir("full"));
