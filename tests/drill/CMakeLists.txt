@@ -43,3 +43,11 @@ endforeach()
 add_test(NAME drill_compose_smoke
   COMMAND ${CMAKE_SOURCE_DIR}/deploy/podman/compose-smoke.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(drill_compose_smoke PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 240)
+
+# Ctrl-C in the middle of a drill: faults undone, hosts down, exit 130.
+foreach(_hosts netns podman)
+  add_test(NAME drill_interrupt_${_hosts}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh
+      $<TARGET_FILE:ground_world> ${_drills}/loss30.yaml ${_hosts})
+  set_tests_properties(drill_interrupt_${_hosts} PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 120)
+endforeach()

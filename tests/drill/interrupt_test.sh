@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# SIGINT in the middle of a drill (a fault applied, probes running): the
+# runner must undo the fault, stop every process and tear the hosts down, and
+# exit 130. Exit 77 (skipped) when not root.
+#   interrupt_test.sh GROUND_WORLD DRILL_FILE HOSTS
+set -euo pipefail
+gw="$1" drill="$2" hosts="$3"
+if [ "$(id -u)" -ne 0 ]; then echo "SKIPPED: drills need root"; exit 77; fi
+if [ "$hosts" = podman ] && ! command -v podman >/dev/null; then echo "SKIPPED: podman is not installed"; exit 77; fi
+run="i$(( $$ % 100000 ))"
+work="$(mktemp -d /tmp/hexswarm-drill-int.XXXXXX)"
+trap 'rm -rf "$work"' EXIT
+"$gw" drill "$drill" --hosts "$hosts" --dds cyclonedds --run "$run" --work-dir "$work/run" --json \
+  > "$work/out.json" 2>&1 &
+pid=$!
+# Until the first fault is in place (the drills used here apply one at 2-3 s).
+for _ in $(seq 1 300); do
+  if [ -f "$work/run/hosts.tsv" ] && [ -n "$(ls "$work/run/out" 2>/dev/null)" ]; then break; fi
+  sleep 0.1
+done
+sleep 4
+kill -INT "$pid"
+rc=0
+wait "$pid" || rc=$?
+cat "$work/out.json"
+[ "$rc" -eq 130 ] || { echo "FAIL: exit $rc, expected 130"; exit 1; }
+grep -q '"interrupted": true' "$work/out.json" || { echo "FAIL: not reported as interrupted"; exit 1; }
+grep -q '"cleaned_up": true' "$work/out.json" || { echo "FAIL: not cleaned up"; exit 1; }
+left="$(ip netns list | grep "^${run}-" || true)$(ip -o link show | grep -E ": ${run}(br|v[0-9]+)[@:]" || true)"
+if [ "$hosts" = podman ]; then
+  export CONTAINERS_CONF
+  CONTAINERS_CONF="$(dirname "$0")/../../deploy/podman/containers.conf"
+  export CONTAINERS_STORAGE_CONF="${HEXSWARM_PODMAN_ROOT:-/var/tmp/hexswarm-podman}/storage.conf"
+  left+="$(podman ps -a --format '{{.Names}}' | grep "^${run}-" || true)"
+  left+="$(podman network ls --format '{{.Name}}' | grep "^${run}-" || true)"
+fi
+left+="$(pgrep -f "hexswarm_drill_probe.*$work" || true)"
+[ -z "$left" ] || { echo "FAIL: left behind: $left"; exit 1; }
+echo "OK: interrupted, fault undone, nothing left behind"
