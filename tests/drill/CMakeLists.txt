@@ -51,3 +51,12 @@ foreach(_hosts netns podman)
       $<TARGET_FILE:ground_world> ${_drills}/loss30.yaml ${_hosts})
   set_tests_properties(drill_interrupt_${_hosts} PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 120)
 endforeach()
+
+# Unicast peer lists instead of multicast, mixed vendors.
+add_test(NAME drill_netns_mixed_peers_loss30
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_drill_test.sh
+    $<TARGET_FILE:ground_world> ${_drills}/loss30.yaml netns mixed p 5 peers)
+set_tests_properties(drill_netns_mixed_peers_loss30 PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+add_test(NAME drill_hosts_tool COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hosts_tool_test.sh)
+set_tests_properties(drill_hosts_tool PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 60)

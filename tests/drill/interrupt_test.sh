@@ -4,6 +4,8 @@
 # exit 130. Exit 77 (skipped) when not root.
 #   interrupt_test.sh GROUND_WORLD DRILL_FILE HOSTS
 set -euo pipefail
+# shellcheck source-path=SCRIPTDIR source=leftovers.sh
+source "$(dirname "$0")/leftovers.sh"
 gw="$1" drill="$2" hosts="$3"
 if [ "$(id -u)" -ne 0 ]; then echo "SKIPPED: drills need root"; exit 77; fi
 if [ "$hosts" = podman ] && ! command -v podman >/dev/null; then echo "SKIPPED: podman is not installed"; exit 77; fi
@@ -26,14 +28,7 @@ cat "$work/out.json"
 [ "$rc" -eq 130 ] || { echo "FAIL: exit $rc, expected 130"; exit 1; }
 grep -q '"interrupted": true' "$work/out.json" || { echo "FAIL: not reported as interrupted"; exit 1; }
 grep -q '"cleaned_up": true' "$work/out.json" || { echo "FAIL: not cleaned up"; exit 1; }
-left="$(ip netns list | grep "^${run}-" || true)$(ip -o link show | grep -E ": ${run}(br|v[0-9]+)[@:]" || true)"
-if [ "$hosts" = podman ]; then
-  export CONTAINERS_CONF
-  CONTAINERS_CONF="$(dirname "$0")/../../deploy/podman/containers.conf"
-  export CONTAINERS_STORAGE_CONF="${HEXSWARM_PODMAN_ROOT:-/var/tmp/hexswarm-podman}/storage.conf"
-  left+="$(podman ps -a --format '{{.Names}}' | grep "^${run}-" || true)"
-  left+="$(podman network ls --format '{{.Name}}' | grep "^${run}-" || true)"
-fi
+left="$(leftovers "$run" "$hosts")"
 left+="$(pgrep -f "hexswarm_drill_probe.*$work" || true)"
 [ -z "$left" ] || { echo "FAIL: left behind: $left"; exit 1; }
 echo "OK: interrupted, fault undone, nothing left behind"

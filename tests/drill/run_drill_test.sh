@@ -4,9 +4,11 @@
 # networks). Exit 77 (ctest: skipped) with a message when not root, or when
 # podman/runc are missing for --hosts podman.
 #
-#   run_drill_test.sh GROUND_WORLD DRILL_FILE HOSTS DDS RUN_NAME MAX_LOST_PERCENT
+#   run_drill_test.sh GROUND_WORLD DRILL_FILE HOSTS DDS RUN_NAME MAX_LOST_PERCENT [DISCOVERY]
 set -euo pipefail
-gw="$1" drill="$2" hosts="$3" dds="$4" max_lost="$6"
+# shellcheck source-path=SCRIPTDIR source=leftovers.sh
+source "$(dirname "$0")/leftovers.sh"
+gw="$1" drill="$2" hosts="$3" dds="$4" max_lost="$6" discovery="${7:-multicast}"
 # Unique per process, so parallel test runs (other build trees) never collide.
 run="${5}$(( $$ % 10000 ))"
 if [ "$(id -u)" -ne 0 ]; then
@@ -24,7 +26,7 @@ work="$(mktemp -d /tmp/hexswarm-drill-test.XXXXXX)"
 trap 'rm -rf "$work"' EXIT
 out="$work/result.json"
 rc=0
-"$gw" drill "$drill" --hosts "$hosts" --dds "$dds" --run "$run" --work-dir "$work/run" --json > "$out" || rc=$?
+"$gw" drill "$drill" --hosts "$hosts" --dds "$dds" --discovery "$discovery" --run "$run" --work-dir "$work/run" --json > "$out" || rc=$?
 cat "$out"
 [ "$rc" -eq 0 ] || { echo "FAIL: ground_world drill exited $rc"; tail -n 30 "$work"/run/*.log || true; exit 1; }
 
@@ -54,15 +56,6 @@ print("OK: %s on %s/%s: lost %s, recovery %s" % (r["drill"], r["hosts"], r["dds"
       [f["recovery_ms"] for f in r["faults"]]))
 PY
 
-left=""
-left+="$(ip netns list | grep "^${run}-" || true)"
-left+="$(ip -o link show | grep -E ": ${run}(br|v[0-9]+)[@:]" || true)"
-if [ "$hosts" = podman ]; then
-  export CONTAINERS_CONF
-  CONTAINERS_CONF="$(dirname "$0")/../../deploy/podman/containers.conf"
-  export CONTAINERS_STORAGE_CONF="${HEXSWARM_PODMAN_ROOT:-/var/tmp/hexswarm-podman}/storage.conf"
-  left+="$(podman ps -a --format '{{.Names}}' | grep "^${run}-" || true)"
-  left+="$(podman network ls --format '{{.Name}}' | grep "^${run}-" || true)"
-fi
+left="$(leftovers "$run" "$hosts")"
 if [ -n "$left" ]; then echo "FAIL: left behind: $left"; exit 1; fi
 echo "OK: nothing left behind"
