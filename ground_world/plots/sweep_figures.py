@@ -11,7 +11,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
+from matplotlib.ticker import NullFormatter, ScalarFormatter  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sweep_data as sd  # noqa: E402
@@ -19,7 +21,7 @@ import sweep_data as sd  # noqa: E402
 
 def grouped_boxes(groups, algorithms, series, metric, xlabel, title, out_base):
     """groups: x labels; series(alg, group) -> list of values."""
-    fig, ax = plt.subplots(figsize=(max(7.0, 1.3 * len(groups) * len(algorithms) / 3 + 3), 4.8))
+    fig, ax = plt.subplots(figsize=(min(13.0, max(7.0, 0.45 * len(groups) * len(algorithms) + 2)), 5.0))
     n = len(algorithms)
     width = 0.8 / n
     unfinished = 0
@@ -48,18 +50,22 @@ def grouped_boxes(groups, algorithms, series, metric, xlabel, title, out_base):
     ax.set_xticklabels([str(g) for g in groups])
     ax.set_xlabel(xlabel)
     ax.set_ylabel(sd.LABELS[metric])
-    # Runs stuck at the step limit would squash the boxes: the axis ends a
-    # little above the highest whisker and says how many runs lie beyond it.
-    top = whisker_top * 1.15 if whisker_top > 0 else None
-    off = sum(1 for v in everything if top is not None and v > top)
-    ax.set_ylim(bottom=0, top=top if off else None)
-    ax.grid(axis="y", alpha=0.3)
-    notes = []
-    if unfinished:
-        notes.append(f"{unfinished} runs hit the step limit")
-    if off:
-        notes.append(f"{off} outliers above the axis")
-    ax.set_title(title + ("\n(" + "; ".join(notes) + ")" if notes else ""), fontsize=10)
+    # Runs stuck at the step limit (re-visits ~50 per cell) would squash the
+    # boxes of the others: a wide range gets a log axis, with plain numbers.
+    ax.grid(axis="y", alpha=0.3, which="both")
+    positive = [v for v in everything if v > 0]
+    if positive and max(positive) / max(1e-9, float(np.median(positive))) > 8:
+        ax.set_yscale("log")
+        ax.yaxis.set_major_formatter(ScalarFormatter())
+        ax.yaxis.set_minor_formatter(NullFormatter())
+        ticks = [t for t in (0.25, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)
+                 if min(positive) / 1.5 <= t <= max(positive) * 1.5]
+        ax.set_yticks(ticks)
+        ax.set_ylabel(ax.get_ylabel() + ", log scale")
+    elif metric == sd.REEXPLORED:
+        ax.set_ylim(bottom=0)
+    note = f"\n({unfinished} runs hit the step limit)" if unfinished else ""
+    ax.set_title(title + note, fontsize=10)
     ax.legend(handles=[Patch(facecolor=sd.COLOURS[a], label=a) for a in algorithms],
               fontsize=8, ncol=len(algorithms), loc="upper center",
               bbox_to_anchor=(0.5, -0.14), frameon=False)
@@ -109,8 +115,6 @@ def main(argv):
                       os.path.join(fig_dir, f"fig8_{tag}_vs_grid"))
     sub = sd.select(rows, phase="heldout_subarea")
     if sub:
-        for d in sorted({r["drones"] for r in sub}):
-            pass
         ks = sorted({r["subarea"] for r in sub})
         drones = sorted({r["drones"] for r in sub})
         groups = [f"{d} drones, k={k}" for d in drones for k in ks]

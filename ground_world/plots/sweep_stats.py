@@ -170,6 +170,11 @@ def main(argv):
     if grids:
         def on_size(alg, g):
             return sd.select(rows, phase="heldout", algorithm=alg, drones=d50, width=g[0], height=g[1])
+        grids = [f"{w}x{h}" for w, h in grids]
+
+        def on_size(alg, g):
+            w, h = map(int, g.split("x"))
+            return sd.select(rows, phase="heldout", algorithm=alg, drones=d50, width=w, height=h)
         md, recs = variance_table(on_size, grids, "grid")
         out.append(md)
         record["5 grid"] = recs
@@ -180,11 +185,24 @@ def main(argv):
         if stats is not None:
             lines = ["Spearman correlation of grid cells with re-explored cells (held out):", ""]
             for a in ("whrnn-src", "pso"):
-                pts = [(g[0] * g[1], r[sd.REEXPLORED]) for g in grids for r in on_size(a, g)]
+                pts = [(r["width"] * r["height"], r[sd.REEXPLORED]) for g in grids
+                       for r in on_size(a, g)]
                 if len(pts) > 2:
                     rho, p = stats.spearmanr([x for x, _ in pts], [y for _, y in pts])
                     lines.append(f"- {a}: rho = {rho:.2f}, p = {fmt_p(float(p))}")
             out.append("\n".join(lines + [""]))
+    lines = ["#### Held-out runs that hit the step limit (not finished)", "",
+             "| phase | algorithm | " + " | ".join(f"{d} drones" for d in drones) + " |",
+             "|---|---|" + "---|" * len(drones)]
+    for phase in ("heldout", "heldout_mtbf"):
+        for a in sd.ALGORITHMS:
+            cells = []
+            for d in drones:
+                rs = sd.select(rows, phase=phase, algorithm=a, drones=d, width=grid[0], height=grid[1])
+                cells.append(f"{sum(1 for r in rs if not r['finished'])}/{len(rs)}" if rs else "-")
+            if any(c != "-" for c in cells):
+                lines.append(f"| {phase} | {a} | " + " | ".join(cells) + " |")
+    out.append("\n".join(lines + [""]))
     out.append(ordering(rows, "heldout", grid, drones))
     if sd.select(rows, phase="heldout_mtbf"):
         out.append(ordering(rows, "heldout_mtbf", grid, drones))
