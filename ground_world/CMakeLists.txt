@@ -47,6 +47,7 @@ target_link_libraries(hexswarm_scenario_flags
 add_library(hexswarm_dds_world
   src/dds_world/world_node.cc
   src/dds_world/agent_processes.cc
+  src/dds_world/world_checkpoint.cc
 )
 add_library(hexswarm::dds_world ALIAS hexswarm_dds_world)
 target_include_directories(hexswarm_dds_world PUBLIC

@@ -1,5 +1,7 @@
 #include "hexswarm/world/world_run.h"
 
+#include "hexswarm/core/errors.h"
+
 namespace hexswarm {
 
 WorldRun::WorldRun(const World& world, std::vector<CellIndex> starts)
@@ -60,6 +62,32 @@ void WorldRun::ApplyMoves(const std::vector<Move>& moves) {
     steps_to_90_ = step_;
   }
   HashPositions();
+}
+
+WorldRun::State WorldRun::Snapshot() const {
+  return {step_, positions_, visits_, path_length_, refused_moves_, steps_to_90_, hash_};
+}
+
+void WorldRun::Restore(const State& state) {
+  if (state.positions.size() != positions_.size() || state.visits.size() != visits_.size() ||
+      state.path_lengths.size() != path_length_.size()) {
+    throw ConfigError("checkpoint", "(" + std::to_string(state.positions.size()) + " drones, " +
+                                        std::to_string(state.visits.size()) + " cells)",
+                      "a checkpoint of this scenario");
+  }
+  step_ = state.step;
+  positions_ = state.positions;
+  visits_ = state.visits;
+  path_length_ = state.path_lengths;
+  refused_moves_ = state.refused_moves;
+  steps_to_90_ = state.steps_to_90pct;
+  hash_ = state.hash;
+  visited_free_ = 0;
+  total_visits_ = 0;
+  for (std::uint32_t v : visits_) {
+    visited_free_ += v > 0 ? 1 : 0;
+    total_visits_ += v;
+  }
 }
 
 }  // namespace hexswarm

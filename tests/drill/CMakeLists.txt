@@ -52,6 +52,17 @@ foreach(_hosts netns podman)
   set_tests_properties(drill_interrupt_${_hosts} PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 120)
 endforeach()
 
+# The real swarm: an agent killed and restarted (--rejoin), the world killed
+# and resumed from its checkpoint; exploration must finish.
+add_test(NAME drill_netns_cyclonedds_swarm_kill_restart
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_drill_test.sh
+    $<TARGET_FILE:ground_world> ${_drills}/swarm_kill_restart.yaml netns cyclonedds s 5)
+add_test(NAME drill_netns_mixed_restart_world
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_drill_test.sh
+    $<TARGET_FILE:ground_world> ${_drills}/restart_world.yaml netns mixed w 5)
+set_tests_properties(drill_netns_cyclonedds_swarm_kill_restart drill_netns_mixed_restart_world
+  PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 150)
+
 # Unicast peer lists instead of multicast, mixed vendors.
 add_test(NAME drill_netns_mixed_peers_loss30
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_drill_test.sh
@@ -60,3 +71,9 @@ set_tests_properties(drill_netns_mixed_peers_loss30 PROPERTIES LABELS drill SKIP
 
 add_test(NAME drill_hosts_tool COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hosts_tool_test.sh)
 set_tests_properties(drill_hosts_tool PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 60)
+
+# A restarted world resumes the run from its checkpoint.
+add_executable(world_checkpoint_test world_checkpoint_test.cc)
+target_link_libraries(world_checkpoint_test PRIVATE
+  hexswarm::dds_world hexswarm::world GTest::gtest_main hexswarm::warnings)
+gtest_discover_tests(world_checkpoint_test PROPERTIES LABELS unit)

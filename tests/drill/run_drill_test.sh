@@ -49,6 +49,12 @@ for f in r["faults"]:
     if not f["applied"]: problems.append("fault %d (%s) was not applied" % (f["index"], f["kind"]))
     if f["until_s"] is not None and not f["recovered"]:
         problems.append("fault %d (%s): not recovered after its heal" % (f["index"], f["kind"]))
+e = r.get("exploration")
+if r["workload"] == "swarm":
+    if not e or not e["finished"]: problems.append("the swarm did not finish exploring: %s" % e)
+for f in r["faults"]:
+    if f["kind"] == "restart_world" and f["resumed_from_step"] is None:
+        problems.append("the world restarted without a checkpoint to resume from")
 if problems:
     print("FAIL:\n  " + "\n  ".join(problems)); sys.exit(1)
 print("OK: %s on %s/%s: lost %s, recovery %s" % (r["drill"], r["hosts"], r["dds"],

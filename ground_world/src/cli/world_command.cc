@@ -2,9 +2,11 @@
 
 #include <chrono>
 #include <memory>
+#include <string>
 
 #include "dds_run_flags.h"
 #include "dds_world/world_node.h"
+#include "hexswarm/core/errors.h"
 #include "hexswarm/transport/transport_factory.h"
 #include "scenario_flags.h"
 
@@ -14,11 +16,18 @@ namespace {
 struct WorldOptions {
   ScenarioFlags scenario;
   DdsRunFlags dds;
+  std::string checkpoint;
+  bool resume = false;
 };
 
 int RunWorld(const WorldOptions& options) {
   const Scenario scenario = LoadFromFlags(options.scenario);
   WorldNodeOptions world_options = WorldOptionsFrom(options.dds);
+  world_options.checkpoint_file = options.checkpoint;
+  world_options.resume = options.resume;
+  if (options.resume && options.checkpoint.empty()) {
+    throw ConfigError("resume", "(without --checkpoint)", "--checkpoint FILE");
+  }
   const std::string vendor = CheckedVendor(options.dds.dds);
   const auto& stop = InstallStopHandlers();
   auto link = CreateWorldAgentLink(vendor, MakeRunConfig(options.dds.naming, -1));
@@ -41,6 +50,10 @@ Command MakeWorldCommand(CLI::App* parent) {
       "world", "Run the world of a run as a DDS participant (agents: drone_agent)");
   AddScenarioFlags(cmd, &options->scenario);
   AddDdsRunFlags(cmd, &options->dds, false);
+  cmd->add_option("--checkpoint", options->checkpoint,
+                  "write the run's state to FILE after every step");
+  cmd->add_flag("--resume", options->resume,
+                "start from the --checkpoint FILE if it exists (a restarted world)");
   return {cmd, [options] { return RunWorld(*options); }};
 }
 

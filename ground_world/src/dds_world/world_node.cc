@@ -1,9 +1,11 @@
 #include "dds_world/world_node.h"
 
 #include <algorithm>
+#include <fstream>
 #include <string>
 #include <thread>
 
+#include "dds_world/world_checkpoint.h"
 #include "hexswarm/core/errors.h"
 #include "hexswarm/world/scenario.h"
 
@@ -32,6 +34,12 @@ WorldNode::WorldNode(const Scenario& scenario, WorldAgentLink* link, WorldNodeOp
   accounted_.assign(n, -1);
   dropped_.assign(n, 0);
   for (DroneId d = 0; d < n; ++d) sent_.push_back(SentCount{d, 0, 0, 0, 0, 0});
+  if (options_.resume && std::ifstream(options_.checkpoint_file).good()) {
+    const WorldRun::State state = LoadCheckpoint(options_.checkpoint_file);
+    run_->Restore(state);
+    // Link failures are a seeded sequence: replay it up to the step.
+    for (Step s = 0; s < state.step; ++s) links_->Advance();
+  }
 }
 
 WorldNode::~WorldNode() = default;
@@ -158,6 +166,7 @@ RunMetrics WorldNode::Run(const std::function<bool()>& should_stop,
     stats_.step_ms.push_back(
         std::chrono::duration<double, std::milli>(Clock::now() - tick_at).count());
     run_->ApplyMoves(moves_);
+    if (!options_.checkpoint_file.empty()) SaveCheckpoint(options_.checkpoint_file, run_->Snapshot());
   }
   stats_.run_s = Seconds(Clock::now() - start);
   stats_.steps = run_->step();

@@ -33,6 +33,10 @@ struct WorldNodeOptions {
   std::chrono::milliseconds start_timeout{60000};  // every agent's first heartbeat
   std::chrono::milliseconds move_timeout{30000};   // lockstep: one step's moves
   std::chrono::milliseconds done_timeout{5000};    // agents acknowledging the end
+  // Not empty: the run's state is written there after every step
+  // (world_checkpoint.h); with `resume`, the run starts from it if it exists.
+  std::string checkpoint_file;
+  bool resume = false;
 };
 
 // Timings of a run, for the benchmarks.

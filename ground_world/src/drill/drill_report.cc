@@ -67,7 +67,9 @@ nlohmann::json ResultToJson(const DrillResult& r) {
                       {"applied", f.applied},
                       {"healed", f.healed},
                       {"recovered", f.recovery_ms.has_value()},
-                      {"recovery_ms", f.recovery_ms ? nlohmann::json(*f.recovery_ms) : nlohmann::json(nullptr)}});
+                      {"recovery_ms", f.recovery_ms ? nlohmann::json(*f.recovery_ms) : nlohmann::json(nullptr)},
+                      {"resumed_from_step",
+                       f.resumed_from_step ? nlohmann::json(*f.resumed_from_step) : nlohmann::json(nullptr)}});
   }
   return {{"drill", r.drill},     {"hosts", r.hosts},         {"dds", r.dds},
           {"discovery", r.discovery}, {"workload", r.workload}, {"agents", r.agents},
@@ -95,8 +97,9 @@ std::string ResultTable(const DrillResult& r) {
     const std::string until = f.until_s < 0 ? "end" : fmt::format("{:.1f}", f.until_s);
     const std::string recovery =
         !f.healed ? "-" : (f.recovery_ms ? std::to_string(*f.recovery_ms) : "NOT RECOVERED");
-    out += fmt::format("{:<3} {:<13} {:<18} {:>6.1f} {:>7} {:>14}\n", f.index, f.kind, f.hosts.substr(0, 18),
-                       f.at_s, until, recovery);
+    out += fmt::format("{:<3} {:<13} {:<18} {:>6.1f} {:>7} {:>14}{}\n", f.index, f.kind, f.hosts.substr(0, 18),
+                       f.at_s, until, recovery,
+                       f.resumed_from_step ? fmt::format("  (resumed from step {})", *f.resumed_from_step) : "");
   }
   const nlohmann::json e = Exploration(r);
   if (!e.is_null()) {

@@ -213,7 +213,9 @@ class Runner {
     std::vector<std::string> argv = {
         options_.ground_world, "world", "--dds", AgentVendor(options_.dds, 0), "--mode", "realtime",
         "--rate", std::to_string(rate), "--qos-dir", tool_.QosDir("world"), "--json",
-        "--timeout", std::to_string(static_cast<int>(spec_.duration_s - Now()) + 1)};
+        "--timeout", std::to_string(static_cast<int>(spec_.duration_s - Now()) + 1),
+        // Every step's state, so that a restarted world resumes the run.
+        "--checkpoint", options_.work_dir + "/world.checkpoint", "--resume"};
     for (const auto& a : ScenarioArgs()) argv.push_back(a);
     world_out_ = options_.work_dir + "/world." + std::to_string(incarnation) + ".json";
     pids_["world"] = tool_.Start("world", argv, options_.work_dir + "/world.log", world_out_);
@@ -284,7 +286,13 @@ class Runner {
       return;
     }
     if (f.kind == FaultKind::kRestartWorld) {
-      throw Error("drill: restart_world needs the swarm workload (the probe workload has no world)");
+      // kill -9; at `until` it starts again from its last checkpoint.
+      tool_.Kill("world");
+      if (pids_["world"] > 0) {
+        if (!WaitChild(pids_["world"], std::chrono::seconds(5))) KillChild(pids_["world"]);
+        pids_["world"] = 0;
+      }
+      return;
     }
     active_.push_back(index);
     RunAll(ApplyCommands(f, index, tool_.Hosts(), spec_.AgentHosts(), ids_));
@@ -300,6 +308,16 @@ class Runner {
     FaultResult& fr = result_->faults[index];
     fr.healed = true;
     heal_ms_[index] = WallMs() - epoch_ms_;
+    if (f.kind == FaultKind::kRestartWorld) {
+      std::ifstream checkpoint(options_.work_dir + "/world.checkpoint");
+      std::string magic, key;
+      std::int64_t step = 0;
+      if (std::getline(checkpoint, magic) && checkpoint >> key >> step && key == "step") {
+        fr.resumed_from_step = step;
+      }
+      StartWorld();
+      return;
+    }
     if (f.kind == FaultKind::kKill) {
       for (const auto& h : f.hosts) {
         if (Swarm()) StartAgent(std::stoi(h.substr(1)));
@@ -406,11 +424,8 @@ std::string AgentVendor(const std::string& dds, int agent) {
 
 DrillResult RunDrill(const DrillSpec& spec, const DrillOptions& options) {
   for (const auto& f : spec.faults) {
-    if (f.kind == FaultKind::kRestartWorld) {
-      // Refused, not skipped: `ground_world world` keeps no checkpoint yet.
-      throw RefusedFaultError(
-          "drill fault 'restart_world' is refused: `ground_world world` has no checkpoint to resume "
-          "from yet (a restarted world would start a new run, not resume this one)");
+    if (f.kind == FaultKind::kRestartWorld && spec.workload != "swarm") {
+      throw ConfigError("restart_world", "(with workload probe)", "workload: swarm (the probes have no world)");
     }
   }
   DrillResult result;

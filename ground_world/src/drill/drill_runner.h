@@ -42,6 +42,8 @@ struct FaultResult {
   bool applied = false;
   bool healed = false;
   std::optional<std::int64_t> recovery_ms;  // after the heal
+  // restart_world: the step of the checkpoint the new world resumed from.
+  std::optional<std::int64_t> resumed_from_step;
 };
 
 struct DrillResult {

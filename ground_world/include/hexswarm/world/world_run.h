@@ -37,6 +37,21 @@ class WorldRun {
   Step steps_to_90pct() const { return steps_to_90_; }
   std::uint64_t trajectory_hash() const { return hash_; }
 
+  // Everything that changes during a run, for a world checkpoint
+  // (ground_world world --checkpoint/--resume).
+  struct State {
+    Step step = 0;
+    std::vector<CellIndex> positions;
+    std::vector<std::uint32_t> visits;
+    std::vector<std::uint32_t> path_lengths;
+    std::uint64_t refused_moves = 0;
+    Step steps_to_90pct = -1;
+    std::uint64_t hash = 0;
+  };
+  State Snapshot() const;
+  // Throws ConfigError when the state does not fit this world.
+  void Restore(const State& state);
+
  private:
   void Visit(CellIndex c);
   void HashPositions();

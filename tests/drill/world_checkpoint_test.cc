@@ -1,0 +1,56 @@
+// A world checkpoint restores the run exactly: positions, visit counts,
+// path lengths, the step and the trajectory hash; a bad file is refused.
+#include "dds_world/world_checkpoint.h"
+
+#include <gtest/gtest.h>
+
+#include "hexswarm/core/errors.h"
+#include "hexswarm/core/grid.h"
+#include "hexswarm/world/world.h"
+
+namespace hexswarm {
+namespace {
+
+TEST(WorldCheckpointTest, RestoresTheRunExactly) {
+  const Grid grid(GridSpec{GridKind::kSquare, 10, 10, 5});
+  const World world(grid, 0.0, 7);
+  WorldRun run(world, world.PlaceDrones(3, 7));
+  for (int step = 0; step < 6; ++step) {
+    std::vector<Move> moves;
+    for (DroneId d = 0; d < 3; ++d) {
+      const CellIndex* nbs = grid.MoveNeighbours(run.position(d));
+      CellIndex target = run.position(d);
+      for (int k = 0; k < grid.num_move_dirs(); ++k) {
+        if (nbs[k] != kNoCell) { target = nbs[k]; break; }
+      }
+      moves.push_back(Move{d, run.step(), target});
+    }
+    run.ApplyMoves(moves);
+  }
+  const WorldRun::State saved = run.Snapshot();
+  const WorldRun::State loaded = ParseCheckpoint(CheckpointText(saved));
+
+  WorldRun resumed(world, world.PlaceDrones(3, 7));
+  resumed.Restore(loaded);
+  EXPECT_EQ(resumed.step(), 6);
+  EXPECT_EQ(resumed.positions(), run.positions());
+  EXPECT_EQ(resumed.visits(), run.visits());
+  EXPECT_EQ(resumed.path_lengths(), run.path_lengths());
+  EXPECT_EQ(resumed.total_visits(), run.total_visits());
+  EXPECT_EQ(resumed.visited_free(), run.visited_free());
+  EXPECT_EQ(resumed.trajectory_hash(), run.trajectory_hash());
+}
+
+TEST(WorldCheckpointTest, RefusesBadFilesAndOtherScenarios) {
+  EXPECT_THROW(ParseCheckpoint("not a checkpoint\n"), ConfigError);
+  EXPECT_THROW(ParseCheckpoint("hexswarm-world-checkpoint 1\nstep 3\n"), ConfigError);  // keys missing
+  const Grid grid(GridSpec{GridKind::kSquare, 10, 10, 5});
+  const World world(grid, 0.0, 7);
+  WorldRun run(world, world.PlaceDrones(3, 7));
+  WorldRun::State other = run.Snapshot();
+  other.positions.pop_back();  // two drones, not three
+  EXPECT_THROW(run.Restore(other), ConfigError);
+}
+
+}  // namespace
+}  // namespace hexswarm
