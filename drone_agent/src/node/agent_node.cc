@@ -1,5 +1,6 @@
 #include "hexswarm/node/agent_node.h"
 
+#include <algorithm>
 #include <ostream>
 #include <string>
 #include <thread>
@@ -12,6 +13,10 @@ using std::chrono::milliseconds;
 
 // How long one wait may block before `stop` is looked at again.
 constexpr milliseconds kSlice{100};
+// Lockstep gather: the poll interval starts short and doubles up to the
+// maximum, so that 32 agents waiting on 2 cores do not spin.
+constexpr std::chrono::microseconds kFirstPoll{50};
+constexpr std::chrono::microseconds kMaxPoll{1000};
 
 }  // namespace
 
@@ -77,6 +82,7 @@ AgentNodeResult AgentNode::Run(const std::atomic<bool>& stop) {
 
 void AgentNode::Gather(const std::atomic<bool>& stop) {
   const auto deadline = Clock::now() + options_.gather_timeout;
+  auto poll = kFirstPoll;
   for (;;) {
     gatherer_.AddDeltas(transport_->TakeMapDeltas());
     gatherer_.AddIntents(transport_->TakeIntents());
@@ -90,7 +96,8 @@ void AgentNode::Gather(const std::atomic<bool>& stop) {
       }
       return;
     }
-    std::this_thread::sleep_for(std::chrono::microseconds(100));
+    std::this_thread::sleep_for(poll);
+    poll = std::min(poll * 2, kMaxPoll);
   }
 }
 

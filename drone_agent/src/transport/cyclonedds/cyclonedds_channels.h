@@ -1,10 +1,8 @@
 // Cyclone DDS implementations of the vendor-free TopicWriter / TopicReader.
-// Cyclone 0.10 cannot change a partition at run time (dds_set_qos returns
-// UNSUPPORTED, and it ignores a remote peer's partition change), so a
-// partition change deletes and recreates the publisher / subscriber with its
-// writer / reader; a reader first keeps what it had not yet handed out. A
-// writer keeps its previous publisher alive until the next change, so that a
-// reader that matches it late still gets its history (transient_local).
+// Each writer / reader has its own publisher / subscriber whose partitions
+// are fixed at creation: Cyclone 0.10 cannot change a partition at run time
+// (dds_set_qos returns UNSUPPORTED, and it ignores a remote peer's partition
+// change), so the swarm transport keeps one endpoint per zone instead.
 #ifndef HEXSWARM_TRANSPORT_CYCLONEDDS_CYCLONEDDS_CHANNELS_H_
 #define HEXSWARM_TRANSPORT_CYCLONEDDS_CYCLONEDDS_CHANNELS_H_
 
@@ -59,23 +57,13 @@ class CycloneDdsWriter final : public dds::TopicWriter<Core> {
       : participant_(std::move(participant)), topic_(topic), qos_(ToEndpointQos(qos)) {
     Create(partitions);
   }
-  ~CycloneDdsWriter() override {
-    if (retired_ != 0) dds_delete(retired_);
-    dds_delete(publisher_);
-  }
+  ~CycloneDdsWriter() override { dds_delete(publisher_); }  // with its writer
 
   void Write(const Core& message) override {
     typename Wire<Core>::Type sample{};
     WireStorage storage;
     ToWire(message, &sample, &storage);
     Check(dds_write(writer_, &sample), "write on " + topic_);
-  }
-
-  void SetPartitions(const std::vector<std::string>& partitions) override {
-    if (retired_ != 0) dds_delete(retired_);  // with its writer
-    retired_ = publisher_;
-    publisher_ = writer_ = 0;
-    Create(partitions);
   }
 
  private:
@@ -93,7 +81,6 @@ class CycloneDdsWriter final : public dds::TopicWriter<Core> {
   QosPtr qos_;
   dds_entity_t publisher_ = 0;
   dds_entity_t writer_ = 0;
-  dds_entity_t retired_ = 0;  // the previous partitions' publisher, until the next change
 };
 
 template <typename Core>
@@ -106,21 +93,27 @@ class CycloneDdsReader final : public dds::TopicReader<Core> {
   }
   ~CycloneDdsReader() override { Destroy(); }
 
-  std::vector<Core> Take() override {
-    std::vector<Core> out = std::exchange(pending_, {});
-    TakeInto(&out);
-    return out;
+  void TakeInto(std::vector<Core>* out) override {
+    constexpr std::size_t kBatch = 64;
+    void* samples[kBatch];
+    dds_sample_info_t infos[kBatch];
+    for (;;) {
+      samples[0] = nullptr;  // loan Cyclone's buffers
+      const dds_return_t n = Check(dds_take(reader_, samples, infos, kBatch, kBatch),
+                                   "take on " + topic_);
+      for (dds_return_t i = 0; i < n; ++i) {
+        if (infos[i].valid_data) {
+          out->push_back(FromWire(*static_cast<const typename Wire<Core>::Type*>(samples[i])));
+        }
+      }
+      if (n > 0) dds_return_loan(reader_, samples, n);
+      if (static_cast<std::size_t>(n) < kBatch) return;
+    }
   }
 
   void Wait(std::chrono::nanoseconds timeout) override {
     const dds_duration_t ns = std::max<std::int64_t>(0, timeout.count());
     Check(dds_waitset_wait(waitset_, nullptr, 0, ns), "waitset_wait on " + topic_);
-  }
-
-  void SetPartitions(const std::vector<std::string>& partitions) override {
-    TakeInto(&pending_);
-    Destroy();
-    Create(partitions);
   }
 
  private:
@@ -145,31 +138,12 @@ class CycloneDdsReader final : public dds::TopicReader<Core> {
     waitset_ = subscriber_ = reader_ = 0;
   }
 
-  void TakeInto(std::vector<Core>* out) {
-    constexpr std::size_t kBatch = 64;
-    void* samples[kBatch];
-    dds_sample_info_t infos[kBatch];
-    for (;;) {
-      samples[0] = nullptr;  // loan Cyclone's buffers
-      const dds_return_t n = Check(dds_take(reader_, samples, infos, kBatch, kBatch),
-                                   "take on " + topic_);
-      for (dds_return_t i = 0; i < n; ++i) {
-        if (infos[i].valid_data) {
-          out->push_back(FromWire(*static_cast<const typename Wire<Core>::Type*>(samples[i])));
-        }
-      }
-      if (n > 0) dds_return_loan(reader_, samples, n);
-      if (static_cast<std::size_t>(n) < kBatch) return;
-    }
-  }
-
   std::shared_ptr<CycloneDdsParticipant> participant_;
   std::string topic_;
   QosPtr qos_;
   dds_entity_t subscriber_ = 0;
   dds_entity_t reader_ = 0;
   dds_entity_t waitset_ = 0;
-  std::vector<Core> pending_;  // taken before a partition change
 };
 
 }  // namespace hexswarm::cyclonedds

@@ -5,7 +5,8 @@
 //   long-range domain:  intents, the global partition
 //   control domain:     tick, observation, move, heartbeat, the global partition
 // Writer<Core> and Reader<Core> are constructed from
-// (participant, topic name, QosProfile, partitions); MakeParticipant(domain id)
+// (participant, topic name, QosProfile, partitions), partitions fixed for
+// their lifetime; MakeParticipant(domain id)
 // returns the participant handle they take.
 #ifndef HEXSWARM_TRANSPORT_DDS_ASSEMBLE_H_
 #define HEXSWARM_TRANSPORT_DDS_ASSEMBLE_H_
@@ -31,11 +32,15 @@ std::unique_ptr<SwarmTransport> AssembleSwarmTransport(const std::string& vendor
   const auto long_range = make_participant(q.domains.long_range);
   const std::vector<std::string> global{q.partitions.global};
   SwarmChannels ch;
-  ch.delta_writer = std::make_unique<Writer<MapDelta>>(
-      short_range, kMapDeltaTopic, q.map_delta,
-      std::vector<std::string>{ZonePartition(q.partitions, config.neighbourhood.own_zone)});
-  ch.delta_reader = std::make_unique<Reader<MapDelta>>(
-      short_range, kMapDeltaTopic, q.map_delta, ListenPartitions(q.partitions, config.neighbourhood));
+  // The factories outlive `config`: they keep copies.
+  ch.make_delta_writer = [short_range, profile = q.map_delta](const std::vector<std::string>& partitions) {
+    return std::unique_ptr<TopicWriter<MapDelta>>(
+        std::make_unique<Writer<MapDelta>>(short_range, kMapDeltaTopic, profile, partitions));
+  };
+  ch.make_delta_reader = [short_range, profile = q.map_delta](const std::vector<std::string>& partitions) {
+    return std::unique_ptr<TopicReader<MapDelta>>(
+        std::make_unique<Reader<MapDelta>>(short_range, kMapDeltaTopic, profile, partitions));
+  };
   ch.intent_writer = std::make_unique<Writer<Intent>>(long_range, kIntentTopic, q.intent, global);
   ch.intent_reader = std::make_unique<Reader<Intent>>(long_range, kIntentTopic, q.intent, global);
   return std::make_unique<DdsSwarmTransport>(vendor, q.partitions, config.neighbourhood,

@@ -16,35 +16,73 @@ void SortForDelivery(std::vector<M>& messages) {
   });
 }
 
-}  // namespace
-
-std::vector<std::string> ListenPartitions(const PartitionNames& names,
-                                          const Neighbourhood& hood) {
-  std::vector<std::int32_t> zones = hood.listen_zones;
+std::vector<std::int32_t> SortedZones(std::vector<std::int32_t> zones) {
   std::sort(zones.begin(), zones.end());
   zones.erase(std::unique(zones.begin(), zones.end()), zones.end());
-  std::vector<std::string> out;
-  out.reserve(zones.size());
-  for (const auto zone : zones) out.push_back(ZonePartition(names, zone));
-  if (out.empty()) out.push_back(names.zone_prefix + "none");
-  return out;
+  return zones;
 }
+
+}  // namespace
 
 DdsSwarmTransport::DdsSwarmTransport(std::string implementation, PartitionNames partitions,
                                      Neighbourhood hood, SwarmChannels channels)
     : implementation_(std::move(implementation)),
       partitions_(std::move(partitions)),
-      hood_(std::move(hood)),
       channels_(std::move(channels)) {
-  if (!channels_.delta_writer || !channels_.delta_reader || !channels_.intent_writer ||
-      !channels_.intent_reader) {
+  if (!channels_.make_delta_writer || !channels_.make_delta_reader ||
+      !channels_.intent_writer || !channels_.intent_reader) {
     throw TransportError(implementation_ + ": incomplete swarm channels");
+  }
+  std::lock_guard<std::mutex> lock(mu_);
+  UseLocked(hood);
+}
+
+template <typename E, typename F>
+E* DdsSwarmTransport::Ensure(std::map<std::int32_t, Cached<E>>* cache, std::int32_t zone,
+                             std::size_t cap, const F& make, std::uint64_t* created) {
+  auto it = cache->find(zone);
+  if (it == cache->end()) {
+    if (cache->size() >= cap) {  // delete the one unused the longest
+      auto oldest = cache->end();
+      for (auto c = cache->begin(); c != cache->end(); ++c) {
+        if (c->second.used < use_clock_ && (oldest == cache->end() ||
+                                            c->second.used < oldest->second.used)) {
+          oldest = c;
+        }
+      }
+      if (oldest != cache->end()) cache->erase(oldest);
+    }
+    auto endpoint = make(std::vector<std::string>{ZonePartition(partitions_, zone)});
+    if (!endpoint) throw TransportError(implementation_ + ": no map-delta endpoint created");
+    ++*created;
+    it = cache->emplace(zone, Cached<E>{std::move(endpoint), 0}).first;
+  }
+  it->second.used = use_clock_;
+  return it->second.endpoint.get();
+}
+
+void DdsSwarmTransport::UseLocked(const Neighbourhood& hood) {
+  ++use_clock_;
+  own_zone_ = hood.own_zone;
+  listen_zones_ = SortedZones(hood.listen_zones);
+  // The endpoints in use now are marked with the new clock before any other
+  // is created, so that eviction never deletes one of them.
+  for (const auto zone : listen_zones_) {
+    if (auto it = readers_.find(zone); it != readers_.end()) it->second.used = use_clock_;
+  }
+  if (auto it = writers_.find(own_zone_); it != writers_.end()) it->second.used = use_clock_;
+  writer_ = Ensure(&writers_, own_zone_, kMaxCachedWriters, channels_.make_delta_writer,
+                   &writers_created_);
+  listening_.clear();
+  for (const auto zone : listen_zones_) {
+    listening_.push_back(Ensure(&readers_, zone, kMaxCachedReaders, channels_.make_delta_reader,
+                                &readers_created_));
   }
 }
 
 void DdsSwarmTransport::PublishMapDelta(const MapDelta& delta) {
   std::lock_guard<std::mutex> lock(mu_);
-  channels_.delta_writer->Write(delta);
+  writer_->Write(delta);
 }
 
 void DdsSwarmTransport::PublishIntent(const Intent& intent) {
@@ -54,7 +92,8 @@ void DdsSwarmTransport::PublishIntent(const Intent& intent) {
 
 std::vector<MapDelta> DdsSwarmTransport::TakeMapDeltas() {
   std::lock_guard<std::mutex> lock(mu_);
-  auto out = channels_.delta_reader->Take();
+  std::vector<MapDelta> out;
+  for (TopicReader<MapDelta>* reader : listening_) reader->TakeInto(&out);
   SortForDelivery(out);
   return out;
 }
@@ -68,14 +107,8 @@ std::vector<Intent> DdsSwarmTransport::TakeIntents() {
 
 void DdsSwarmTransport::SetNeighbourhood(const Neighbourhood& hood) {
   std::lock_guard<std::mutex> lock(mu_);
-  if (hood.own_zone != hood_.own_zone) {
-    channels_.delta_writer->SetPartitions({ZonePartition(partitions_, hood.own_zone)});
-  }
-  const auto listen = ListenPartitions(partitions_, hood);
-  if (listen != ListenPartitions(partitions_, hood_)) {
-    channels_.delta_reader->SetPartitions(listen);
-  }
-  hood_ = hood;
+  if (hood.own_zone == own_zone_ && SortedZones(hood.listen_zones) == listen_zones_) return;
+  UseLocked(hood);
 }
 
 }  // namespace hexswarm::dds

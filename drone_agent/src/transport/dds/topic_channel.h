@@ -6,6 +6,7 @@
 #define HEXSWARM_TRANSPORT_DDS_TOPIC_CHANNEL_H_
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,8 +22,6 @@ class TopicWriter {
  public:
   virtual ~TopicWriter() = default;
   virtual void Write(const T& message) = 0;
-  // Moves the writer to other partitions (the vendor may recreate it).
-  virtual void SetPartitions(const std::vector<std::string>& partitions) = 0;
 };
 
 // Readers never return what their own participant wrote (no self-delivery).
@@ -30,18 +29,33 @@ template <typename T>
 class TopicReader {
  public:
   virtual ~TopicReader() = default;
-  // Everything that arrived since the last call. Invalid samples (disposals,
-  // unregistrations) are skipped.
-  virtual std::vector<T> Take() = 0;
+  // Appends everything that arrived since the last call to `out`. Invalid
+  // samples (disposals, unregistrations) are skipped.
+  virtual void TakeInto(std::vector<T>* out) = 0;
+  std::vector<T> Take() {
+    std::vector<T> out;
+    TakeInto(&out);
+    return out;
+  }
   // Blocks until unread data may be there or `timeout` passed.
   virtual void Wait(std::chrono::nanoseconds timeout) = 0;
-  // Moves the reader to other partitions; what arrived before is kept.
-  virtual void SetPartitions(const std::vector<std::string>& partitions) = 0;
 };
 
+// An endpoint's partitions are fixed when it is created and never changed
+// (Cyclone 0.10 cannot change them, and it ignores a remote endpoint's
+// change): the swarm transport creates one map-delta writer per zone it
+// publishes in and one reader per zone it listens to, each in that zone's
+// partition alone, and keeps them.
+template <typename T>
+using WriterFactory =
+    std::function<std::unique_ptr<TopicWriter<T>>(const std::vector<std::string>& partitions)>;
+template <typename T>
+using ReaderFactory =
+    std::function<std::unique_ptr<TopicReader<T>>(const std::vector<std::string>& partitions)>;
+
 struct SwarmChannels {
-  std::unique_ptr<TopicWriter<MapDelta>> delta_writer;
-  std::unique_ptr<TopicReader<MapDelta>> delta_reader;
+  WriterFactory<MapDelta> make_delta_writer;  // one per zone published in
+  ReaderFactory<MapDelta> make_delta_reader;  // one per zone listened to
   std::unique_ptr<TopicWriter<Intent>> intent_writer;
   std::unique_ptr<TopicReader<Intent>> intent_reader;
 };

@@ -1,15 +1,10 @@
 // Fast DDS implementations of the vendor-free TopicWriter / TopicReader.
 //
-// A partition change deletes and recreates the publisher / subscriber with its
-// writer / reader, although Fast DDS itself could set_qos them in place:
-// Cyclone DDS 0.10 ignores a remote endpoint's partition change, so in a mixed
-// fleet a Fast DDS writer moved by set_qos was intermittently never matched by
-// Cyclone readers of its new zone (cross_vendor_test). A new entity is a new
-// GUID that every vendor discovers afresh. A reader first keeps what it had
-// not yet handed out. A writer keeps its previous publisher alive until the
-// next change, so that a reader that matches it late still gets its history
-// (transient_local): in lockstep, by the next change every reader has taken
-// what the old writer wrote.
+// Each writer / reader has its own publisher / subscriber whose partitions
+// are fixed at creation: the swarm transport keeps one endpoint per zone
+// instead of moving them (Cyclone DDS 0.10 ignores a remote endpoint's
+// partition change, so in a mixed fleet a Fast DDS writer moved by set_qos
+// was intermittently never matched by Cyclone readers of its new zone).
 #ifndef HEXSWARM_TRANSPORT_FASTDDS_FASTDDS_CHANNELS_H_
 #define HEXSWARM_TRANSPORT_FASTDDS_FASTDDS_CHANNELS_H_
 
@@ -58,50 +53,31 @@ class FastDdsWriter final : public dds::TopicWriter<Core> {
     Create(partitions);
   }
   ~FastDdsWriter() override {
-    Destroy(&retired_);
-    Destroy(&current_);
+    if (writer_ != nullptr) publisher_->delete_datawriter(writer_);
+    participant_->get()->delete_publisher(publisher_);
   }
 
   void Write(const Core& message) override {
     typename Wire<Core>::Type sample;
     ToWire(message, &sample);
-    if (!current_.writer->write(&sample)) {
+    if (!writer_->write(&sample)) {
       ThrowFastDdsError("write on " + topic_, "DataWriter::write failed");
     }
   }
 
-  void SetPartitions(const std::vector<std::string>& partitions) override {
-    Destroy(&retired_);
-    retired_ = std::exchange(current_, Entities{});
-    Create(partitions);
-  }
-
  private:
-  struct Entities {
-    eprosima::fastdds::dds::Publisher* publisher = nullptr;
-    eprosima::fastdds::dds::DataWriter* writer = nullptr;
-  };
-
   void Create(const std::vector<std::string>& partitions) {
-    current_.publisher = CheckCreated(
-        participant_->get()->create_publisher(ToPublisherQos(partitions)),
-        "create_publisher for " + topic_);
-    current_.writer = CheckCreated(
-        current_.publisher->create_datawriter(TopicOf<Core>(*participant_, topic_), qos_),
-        "create_datawriter for " + topic_);
-  }
-  void Destroy(Entities* e) {
-    if (e->publisher == nullptr) return;
-    if (e->writer != nullptr) e->publisher->delete_datawriter(e->writer);
-    participant_->get()->delete_publisher(e->publisher);
-    *e = Entities{};
+    publisher_ = CheckCreated(participant_->get()->create_publisher(ToPublisherQos(partitions)),
+                              "create_publisher for " + topic_);
+    writer_ = CheckCreated(publisher_->create_datawriter(TopicOf<Core>(*participant_, topic_), qos_),
+                           "create_datawriter for " + topic_);
   }
 
   std::shared_ptr<FastDdsParticipant> participant_;
   std::string topic_;
   eprosima::fastdds::dds::DataWriterQos qos_;
-  Entities current_;
-  Entities retired_;  // the previous partitions' writer, until the next change
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
 
 template <typename Core>
@@ -117,22 +93,21 @@ class FastDdsReader final : public dds::TopicReader<Core> {
   }
   ~FastDdsReader() override { Destroy(); }
 
-  std::vector<Core> Take() override {
-    std::vector<Core> out = std::exchange(pending_, {});
-    TakeInto(&out);
-    return out;
+  void TakeInto(std::vector<Core>* out) override {
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader_->take_next_sample(&sample_, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      // No self-delivery: skip what this participant's own writers wrote.
+      if (info.sample_identity.writer_guid().guidPrefix == own_prefix_) continue;
+      out->push_back(FromWire(sample_));
+    }
   }
 
   void Wait(std::chrono::nanoseconds timeout) override {
     const auto ns = std::max<std::int64_t>(0, timeout.count());
     reader_->wait_for_unread_message(eprosima::fastrtps::Duration_t(
         static_cast<std::int32_t>(ns / 1000000000), static_cast<std::uint32_t>(ns % 1000000000)));
-  }
-
-  void SetPartitions(const std::vector<std::string>& partitions) override {
-    TakeInto(&pending_);
-    Destroy();
-    Create(partitions);
   }
 
  private:
@@ -151,25 +126,13 @@ class FastDdsReader final : public dds::TopicReader<Core> {
     reader_ = nullptr;
   }
 
-  void TakeInto(std::vector<Core>* out) {
-    typename Wire<Core>::Type sample;
-    eprosima::fastdds::dds::SampleInfo info;
-    while (reader_->take_next_sample(&sample, &info) ==
-           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      // No self-delivery: skip what this participant's own writers wrote.
-      if (info.sample_identity.writer_guid().guidPrefix == own_prefix_) continue;
-      out->push_back(FromWire(sample));
-    }
-  }
-
   std::shared_ptr<FastDdsParticipant> participant_;
   std::string topic_;
   eprosima::fastrtps::rtps::GuidPrefix_t own_prefix_;
   eprosima::fastdds::dds::DataReaderQos qos_;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
-  std::vector<Core> pending_;  // taken before a partition change
+  typename Wire<Core>::Type sample_;  // reused: its sequences keep their capacity
 };
 
 }  // namespace hexswarm::fastdds

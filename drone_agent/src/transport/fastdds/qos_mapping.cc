@@ -15,6 +15,8 @@ using eprosima::fastrtps::Duration_t;
 constexpr std::int32_t kMaxInstances = 1024;
 // What a keep_all endpoint holds per drone before a reliable writer blocks.
 constexpr std::int32_t kKeepAllSamplesPerInstance = 1000;
+// Samples allocated up front per endpoint (more are allocated when needed).
+constexpr std::int32_t kInitialSamples = 16;
 
 [[noreturn]] void Unknown(const char* key, int value, const char* allowed) {
   throw ConfigError(key, std::to_string(value), allowed);
@@ -80,8 +82,11 @@ void MapCommon(const QosProfile& p, Qos* q) {
   q->resource_limits().max_instances = kMaxInstances;
   q->resource_limits().max_samples_per_instance = per_instance;
   q->resource_limits().max_samples = kMaxInstances * per_instance;
-  q->endpoint().history_memory_policy =
-      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  // Payloads sized to what is written, not to the type's bound (a MapDelta
+  // may carry 16384 cells, ~150 kB): preallocating for the bound cost every
+  // endpoint megabytes, and an agent keeps ~10 map-delta endpoints.
+  q->resource_limits().allocated_samples = std::min(per_instance, kInitialSamples);
+  q->endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
 }
 
 }  // namespace
