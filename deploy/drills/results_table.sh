@@ -23,7 +23,9 @@ for d in drills:
         print("| %s | %s | %s | ERROR: %s | | | | |" % (name, hosts, dds, open(os.path.join(work, name + ".err")).read().strip()[:80]))
         continue
     m = r["messages"]
-    rec = ", ".join("%s %s" % (f["kind"], f["recovery_ms"] if f["recovered"] else "NOT") for f in r["faults"] if f["until_s"] is not None) or "-"
+    rec = ", ".join("%s %s%s" % (f["kind"], f["recovery_ms"] if f["recovered"] else "NOT",
+                                 " (resumed from step %d)" % f["resumed_from_step"] if f.get("resumed_from_step") is not None else "")
+                    for f in r["faults"] if f["until_s"] is not None) or "-"
     e = r.get("exploration")
     ex = "-" if not e else "%s %s / %s; %s / %s" % ("finished" if e["finished"] else "NOT finished", e["steps"], e["redundant_visits"], e["baseline"]["steps"], e["baseline"]["redundant_visits"])
     ok = "yes" if r["completed"] and not r["error"] else "NO: " + r["error"][:60]
