@@ -10,6 +10,11 @@
   (the same port formula as Fast DDS's participant ids, so the vendors find
   each other). For namespaces, containers or hosts, use the real interface,
   AllowMulticast true and no Peers.
+
+  Internal: socket buffers up to 4 MiB (the 208 KiB default overflowed with
+  33 processes on loopback). Heartbeat and NACK delay stay at Cyclone's
+  100 ms: 20 ms / 1 ms cut the 8-agent p99 step from 197 to 20 ms but halved
+  32-agent throughput (15 -> 8 steps/s, CPU-bound on 2 cores).
 -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
@@ -27,5 +32,9 @@
         <Peer address="127.0.0.1"/>
       </Peers>
     </Discovery>
+    <Internal>
+      <SocketReceiveBufferSize min="default" max="4MB"/>
+      <SocketSendBufferSize min="default" max="4MB"/>
+    </Internal>
   </Domain>
 </CycloneDDS>

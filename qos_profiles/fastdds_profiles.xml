@@ -14,6 +14,11 @@
   multicast). UDPv4 only, multicast discovery, no initial peers (a peer list
   replaces the default multicast locators, and Fast DDS -> Cyclone then fails).
 
+  Socket buffers of 4 MiB (the kernel caps them at net.core.rmem_max /
+  wmem_max): with the 208 KiB default, 33 processes on loopback overflowed
+  receive buffers (RcvbufErrors), and each lost datagram cost a heartbeat
+  period of repair.
+
   Both announce every 0.5 s (the default 3 s delays discovery by up to 3 s).
   Keep element spellings as Fast DDS 2.9 parses them (RELIABLE, not
   RELIABLE_RELIABILITY_QOS): one bad element makes the whole file fail.
@@ -24,6 +29,8 @@
       <transport_descriptor>
         <transport_id>hexswarm_udp_loopback</transport_id>
         <type>UDPv4</type>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
         <maxInitialPeersRange>64</maxInitialPeersRange>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
@@ -32,6 +39,8 @@
       <transport_descriptor>
         <transport_id>hexswarm_udp</transport_id>
         <type>UDPv4</type>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>
 

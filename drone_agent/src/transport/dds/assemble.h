@@ -57,8 +57,9 @@ std::unique_ptr<AgentWorldLink> AssembleAgentWorldLink(const std::string& vendor
   const std::vector<std::string> global{q.partitions.global};
   AgentChannels ch;
   ch.tick_reader = std::make_unique<Reader<Tick>>(control, kTickTopic, q.tick, global);
-  ch.observation_reader =
-      std::make_unique<Reader<Observation>>(control, kObservationTopic, q.observation, global);
+  ch.observation_reader = std::make_unique<Reader<Observation>>(
+      control, kObservationTopic, q.observation,
+      std::vector<std::string>{ObservationPartition(q.partitions, config.drone)});
   ch.move_writer = std::make_unique<Writer<MoveReport>>(control, kMoveTopic, q.move, global);
   ch.heartbeat_writer =
       std::make_unique<Writer<Heartbeat>>(control, kHeartbeatTopic, q.heartbeat, global);
@@ -75,8 +76,12 @@ std::unique_ptr<WorldAgentLink> AssembleWorldAgentLink(const std::string& vendor
   const std::vector<std::string> global{q.partitions.global};
   WorldChannels ch;
   ch.tick_writer = std::make_unique<Writer<Tick>>(control, kTickTopic, q.tick, global);
-  ch.observation_writer =
-      std::make_unique<Writer<Observation>>(control, kObservationTopic, q.observation, global);
+  ch.make_observation_writer = [control, profile = q.observation,
+                                names = q.partitions](DroneId drone) {
+    return std::unique_ptr<TopicWriter<Observation>>(std::make_unique<Writer<Observation>>(
+        control, kObservationTopic, profile,
+        std::vector<std::string>{ObservationPartition(names, drone)}));
+  };
   ch.move_reader = std::make_unique<Reader<MoveReport>>(control, kMoveTopic, q.move, global);
   ch.heartbeat_reader =
       std::make_unique<Reader<Heartbeat>>(control, kHeartbeatTopic, q.heartbeat, global);

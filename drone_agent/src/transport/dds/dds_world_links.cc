@@ -1,6 +1,7 @@
 #include "transport/dds/dds_world_links.h"
 
 #include <algorithm>
+#include <string>
 #include <utility>
 
 #include "hexswarm/core/errors.h"
@@ -103,7 +104,7 @@ void DdsAgentWorldLink::PublishHeartbeat(const Heartbeat& heartbeat) {
 
 DdsWorldAgentLink::DdsWorldAgentLink(std::string implementation, WorldChannels channels)
     : implementation_(std::move(implementation)), channels_(std::move(channels)) {
-  if (!channels_.tick_writer || !channels_.observation_writer || !channels_.move_reader ||
+  if (!channels_.tick_writer || !channels_.make_observation_writer || !channels_.move_reader ||
       !channels_.heartbeat_reader) {
     throw TransportError(implementation_ + ": incomplete world channels");
   }
@@ -116,7 +117,14 @@ void DdsWorldAgentLink::PublishTick(const Tick& tick) {
 
 void DdsWorldAgentLink::PublishObservation(const Observation& observation) {
   std::lock_guard<std::mutex> lock(mu_);
-  channels_.observation_writer->Write(observation);
+  const DroneId d = observation.drone;
+  if (d < 0) throw TransportError(implementation_ + ": observation of drone " + std::to_string(d));
+  if (static_cast<std::size_t>(d) >= observation_writers_.size()) {
+    observation_writers_.resize(d + 1);
+  }
+  auto& writer = observation_writers_[d];
+  if (!writer) writer = channels_.make_observation_writer(d);
+  writer->Write(observation);
 }
 
 std::vector<MoveReport> DdsWorldAgentLink::TakeMoves() {

@@ -5,6 +5,7 @@
 #define HEXSWARM_TRANSPORT_DDS_DDS_WORLD_LINKS_H_
 
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -52,6 +53,7 @@ class DdsWorldAgentLink final : public WorldAgentLink {
   const std::string implementation_;
   std::mutex mu_;
   WorldChannels channels_;
+  std::vector<std::unique_ptr<TopicWriter<Observation>>> observation_writers_;  // by drone
 };
 
 }  // namespace hexswarm::dds

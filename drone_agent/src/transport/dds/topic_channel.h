@@ -69,7 +69,10 @@ struct AgentChannels {
 
 struct WorldChannels {
   std::unique_ptr<TopicWriter<Tick>> tick_writer;
-  std::unique_ptr<TopicWriter<Observation>> observation_writer;
+  // One writer per drone, in the drone's observation partition
+  // (ObservationPartition), created on the drone's first observation.
+  std::function<std::unique_ptr<TopicWriter<Observation>>(DroneId drone)>
+      make_observation_writer;
   std::unique_ptr<TopicReader<MoveReport>> move_reader;
   std::unique_ptr<TopicReader<Heartbeat>> heartbeat_reader;
 };

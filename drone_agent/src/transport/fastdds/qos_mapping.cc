@@ -17,6 +17,9 @@ constexpr std::int32_t kMaxInstances = 1024;
 constexpr std::int32_t kKeepAllSamplesPerInstance = 1000;
 // Samples allocated up front per endpoint (more are allocated when needed).
 constexpr std::int32_t kInitialSamples = 16;
+// Reliable repair: how long a writer waits before answering a NACK and a
+// reader before answering a heartbeat (Fast DDS default 5 ms each).
+constexpr std::uint32_t kResponseDelayNs = 1000000;
 
 [[noreturn]] void Unknown(const char* key, int value, const char* allowed) {
   throw ConfigError(key, std::to_string(value), allowed);
@@ -96,6 +99,9 @@ dds::DataWriterQos ToDataWriterQos(const QosProfile& profile) {
   MapCommon(profile, &q);
   q.lifespan().duration = ToDuration(profile.lifespan_ms);
   q.reliable_writer_qos().times.heartbeatPeriod = ToDuration(profile.heartbeat_period_ms);
+  // Answer a NACK at once (default 5 ms): a lost sample in lockstep holds
+  // back every drone.
+  q.reliable_writer_qos().times.nackResponseDelay = Duration_t(0, kResponseDelayNs);
   q.representation().m_value = {dds::XCDR_DATA_REPRESENTATION};
   return q;
 }
@@ -105,6 +111,7 @@ dds::DataReaderQos ToDataReaderQos(const QosProfile& profile) {
   MapCommon(profile, &q);
   q.lifespan().duration = ToDuration(profile.lifespan_ms);
   q.type_consistency().representation.m_value = {dds::XCDR_DATA_REPRESENTATION};
+  q.reliable_reader_qos().times.heartbeatResponseDelay = Duration_t(0, kResponseDelayNs);
   return q;
 }
 
