@@ -192,6 +192,46 @@ TEST_P(TransportConformance, SetNeighbourhoodMovesThePublication) {
   ASSERT_TRUE(DeltaHeard(mover, 1, {&zone2}));
 }
 
+// A drone crossing between two zones again and again hears, after every
+// move, a delta published once in the zone it is in (DDS: the endpoints of
+// a zone visited before are kept, so a return needs no new discovery), and
+// is heard there itself.
+TEST_P(TransportConformance, CrossingZonesBackAndForthKeepsEveryDelta) {
+  SwarmTransport* in_zone1 = h_.Create(1, {1, {1}});
+  SwarmTransport* in_zone2 = h_.Create(2, {2, {2}});
+  Inbox hear1{in_zone1};
+  Inbox hear2{in_zone2};
+  Inbox mover{h_.Create(3, {1, {1}})};
+  ASSERT_TRUE(DeltaHeard(in_zone1, 1, {&mover}));
+  for (int crossing = 0; crossing < 4; ++crossing) {
+    const std::int32_t zone = crossing % 2 == 0 ? 2 : 1;
+    SwarmTransport* local = zone == 2 ? in_zone2 : in_zone1;
+    const DroneId local_id = zone;
+    mover.t->SetNeighbourhood({zone, {zone}});
+    // The mover is heard in its new zone (repeated until matched).
+    Inbox& here = zone == 2 ? hear2 : hear1;
+    here.deltas.clear();
+    ASSERT_TRUE(DeltaHeard(mover.t, 3, {&here})) << "crossing " << crossing;
+    // One delta, published once in the new zone, reaches the mover.
+    mover.Poll();
+    mover.deltas.clear();
+    const std::uint32_t marker = ++seq_;
+    local->PublishMapDelta(Delta(local_id, marker));
+    h_.Pump();
+    const auto has_marker = [&] {
+      return std::any_of(mover.deltas.begin(), mover.deltas.end(), [&](const MapDelta& d) {
+        return d.sender == local_id && d.sequence == marker;
+      });
+    };
+    ASSERT_TRUE(RepeatUntil([&] { mover.Poll(); }, has_marker)) << "crossing " << crossing;
+    EXPECT_EQ(std::count_if(mover.deltas.begin(), mover.deltas.end(),
+                            [&](const MapDelta& d) {
+                              return d.sender == local_id && d.sequence == marker;
+                            }),
+              1);
+  }
+}
+
 TEST_P(TransportConformance, PayloadsRoundTripBitExact) {
   SwarmTransport* a = h_.Create(1, {1, {1}});
   Inbox b{h_.Create(2, {1, {1}})};
