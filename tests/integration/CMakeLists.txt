@@ -8,6 +8,7 @@ target_link_libraries(hexswarm_integration_tests PRIVATE
 gtest_discover_tests(hexswarm_integration_tests PROPERTIES LABELS integration)
 
 add_executable(hexswarm_cli_tests cli_test.cc)
+target_include_directories(hexswarm_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(hexswarm_cli_tests PRIVATE
   GROUND_WORLD_BIN="$<TARGET_FILE:ground_world>")
 target_link_libraries(hexswarm_cli_tests PRIVATE
@@ -16,6 +17,7 @@ add_dependencies(hexswarm_cli_tests ground_world)
 gtest_discover_tests(hexswarm_cli_tests PROPERTIES LABELS integration)
 
 add_executable(hexswarm_sweep_tests sweep_test.cc)
+target_include_directories(hexswarm_sweep_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(hexswarm_sweep_tests PRIVATE
   GROUND_WORLD_BIN="$<TARGET_FILE:ground_world>")
 target_link_libraries(hexswarm_sweep_tests PRIVATE GTest::gtest_main hexswarm::warnings)

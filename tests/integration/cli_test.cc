@@ -1,27 +1,17 @@
 // ground_world run as a user runs it: exit codes, messages, JSON.
-#include <array>
-#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
+
+#include "support/run_command.h"
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out;  // stdout and stderr
-};
+using Result = hexswarm::testing::CommandResult;
 
 Result RunGroundWorld(const std::string& args) {
-  const std::string cmd = std::string(GROUND_WORLD_BIN) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return hexswarm::testing::RunCommand(std::string(GROUND_WORLD_BIN) + " " + args);
 }
 
 TEST(Cli, DefaultRunPrintsASummary) {

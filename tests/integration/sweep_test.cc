@@ -16,23 +16,16 @@
 
 #include <gtest/gtest.h>
 
+#include "support/run_command.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string out;
-};
+using Result = hexswarm::testing::CommandResult;
 
 Result Gw(const std::string& args) {
-  const std::string cmd = std::string(GROUND_WORLD_BIN) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return hexswarm::testing::RunCommand(std::string(GROUND_WORLD_BIN) + " " + args);
 }
 
 std::string Read(const fs::path& p) {
