@@ -7,7 +7,7 @@
 name: restart_world
 description: kill -9 the world at tick 50 (10 s), restart it from its checkpoint at tick 65 (13 s)
 agents: 4
-duration_s: 40
+duration_s: 90
 workload: swarm
 tick_ms: 200
 scenario: {width: "16", height: "16", seed: "3"}

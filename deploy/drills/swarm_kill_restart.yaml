@@ -3,7 +3,7 @@
 name: swarm_kill_restart
 description: the swarm in real time, kill -9 agent a1 at 5 s, restart it at 7 s
 agents: 4
-duration_s: 40
+duration_s: 90
 workload: swarm
 tick_ms: 200
 scenario: {width: "16", height: "16", seed: "3"}

@@ -4,7 +4,7 @@
 name: swarm_loss30
 description: the swarm in real time, 30% loss on every agent's radio for 8 s
 agents: 4
-duration_s: 40
+duration_s: 90
 workload: swarm
 tick_ms: 200
 scenario: {width: "16", height: "16", seed: "3"}

@@ -2,7 +2,7 @@
 name: swarm_partition_halves
 description: the swarm in real time, partitioned into halves from 4 s to 10 s
 agents: 4
-duration_s: 40
+duration_s: 90
 workload: swarm
 tick_ms: 200
 scenario: {width: "16", height: "16", seed: "3"}

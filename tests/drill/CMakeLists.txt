@@ -34,7 +34,7 @@ foreach(_hosts netns podman)
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_drill_test.sh
           $<TARGET_FILE:ground_world> ${_drills}/${_drill}.yaml ${_hosts} ${_dds} d${_n} ${_max_lost})
       set_tests_properties(${_name} PROPERTIES
-        LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 120)
+        LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 300)
     endforeach()
   endforeach()
 endforeach()
@@ -49,7 +49,7 @@ foreach(_hosts netns podman)
   add_test(NAME drill_interrupt_${_hosts}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh
       $<TARGET_FILE:ground_world> ${_drills}/loss30.yaml ${_hosts})
-  set_tests_properties(drill_interrupt_${_hosts} PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 120)
+  set_tests_properties(drill_interrupt_${_hosts} PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 300)
 endforeach()
 
 # The real swarm: an agent killed and restarted (--rejoin), the world killed
@@ -61,13 +61,13 @@ add_test(NAME drill_netns_mixed_restart_world
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_drill_test.sh
     $<TARGET_FILE:ground_world> ${_drills}/restart_world.yaml netns mixed w 5)
 set_tests_properties(drill_netns_cyclonedds_swarm_kill_restart drill_netns_mixed_restart_world
-  PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 150)
+  PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # Unicast peer lists instead of multicast, mixed vendors.
 add_test(NAME drill_netns_mixed_peers_loss30
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_drill_test.sh
     $<TARGET_FILE:ground_world> ${_drills}/loss30.yaml netns mixed p 5 peers)
-set_tests_properties(drill_netns_mixed_peers_loss30 PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 120)
+set_tests_properties(drill_netns_mixed_peers_loss30 PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 add_test(NAME drill_hosts_tool COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hosts_tool_test.sh)
 set_tests_properties(drill_hosts_tool PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 60)

@@ -23,7 +23,12 @@ if [ "$hosts" = podman ]; then
   done
 fi
 work="$(mktemp -d /tmp/hexswarm-drill-test.XXXXXX)"
-trap 'rm -rf "$work"' EXIT
+tool="$(dirname "$0")/../../deploy/hosts/hexswarm-hosts"
+[ "$hosts" = podman ] && tool="$(dirname "$0")/../../deploy/podman/hexswarm-podman"
+# Should the runner itself be killed (ctest's timeout), take its hosts down.
+trap '"$tool" down --run "$run" >/dev/null 2>&1 || true; rm -rf "$work"' EXIT
+trap 'exit 143' TERM
+trap 'exit 130' INT
 out="$work/result.json"
 rc=0
 "$gw" drill "$drill" --hosts "$hosts" --dds "$dds" --discovery "$discovery" --run "$run" --work-dir "$work/run" --json > "$out" || rc=$?

@@ -148,6 +148,14 @@ class Runner {
     }
     // The probes stop publishing at the end and drain for 1 s; the world
     // stops at its --timeout (the drill's end), the agents when it has.
+    // One deadline for all of the end (not one per process), so that the
+    // whole drill stays bounded: duration + 30 s + 20 s.
+    const auto end_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    auto left = [&] {
+      const auto now = std::chrono::steady_clock::now();
+      return now >= end_deadline ? std::chrono::milliseconds(0)
+                                 : std::chrono::duration_cast<std::chrono::milliseconds>(end_deadline - now);
+    };
     if (Swarm() && pids_["world"] > 0) {
       const auto status = WaitChild(pids_["world"], std::chrono::seconds(30));
       if (!status) KillChild(pids_["world"]);
@@ -166,8 +174,11 @@ class Runner {
       }
       for (auto& [host, pid] : *pids) {
         if (pid <= 0) continue;
-        const auto status = WaitChild(pid, std::chrono::seconds(20));
-        if (!status) KillChild(pid);
+        const auto status = WaitChild(pid, left());
+        if (!status) {
+          tool_.Kill(host);
+          KillChild(pid);
+        }
         pid = 0;
         if (Swarm() && pids == &probe_pids_) continue;
         if (!status || *status != 0) {
