@@ -34,7 +34,10 @@ target_link_libraries(hexswarm_sim
 
 # The scenario flags of every command that runs a scenario, shared with the
 # drone_agent binary so that both rebuild the same scenario.
-add_library(hexswarm_scenario_flags src/cli/scenario_flags.cc)
+add_library(hexswarm_scenario_flags
+  src/cli/scenario_flags.cc
+  src/cli/cli_main.cc
+)
 add_library(hexswarm::scenario_flags ALIAS hexswarm_scenario_flags)
 target_include_directories(hexswarm_scenario_flags PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/cli>)

@@ -16,6 +16,7 @@
 #include "hexswarm/node/agent_node.h"
 #include "hexswarm/node/run_config.h"
 #include "hexswarm/transport/transport_factory.h"
+#include "cli_main.h"
 #include "scenario_flags.h"
 
 namespace {
@@ -95,23 +96,9 @@ int main(int argc, char** argv) {
   app.add_flag("--rejoin", flags.rejoin,
                "restarted agent: get the map back from the peers (resync) and number messages after the step");
   hexswarm::cli::AddScenarioFlags(&app, &flags.scenario);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;
-  }
-  std::signal(SIGTERM, OnSignal);
-  std::signal(SIGINT, OnSignal);
-  try {
+  return hexswarm::cli::ParseAndRun("drone_agent", &app, argc, argv, [&] {
+    std::signal(SIGTERM, OnSignal);
+    std::signal(SIGINT, OnSignal);
     return RunAgent(flags);
-  } catch (const hexswarm::ConfigError& e) {
-    std::cerr << "drone_agent: " << e.what() << "\n";
-    return 2;
-  } catch (const hexswarm::Error& e) {
-    std::cerr << "drone_agent: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
