@@ -6,8 +6,7 @@ DroneMap::DroneMap(const Grid& grid)
     : grid_(&grid),
       states_(static_cast<std::size_t>(grid.num_cells()), CellState::kUnexplored),
       open_(static_cast<std::size_t>(grid.num_subareas())),
-      frontier_(static_cast<std::size_t>(grid.num_subareas()), 0),
-      total_open_(grid.num_cells()) {
+      frontier_(static_cast<std::size_t>(grid.num_subareas()), 0) {
   for (SubareaId s = 0; s < grid.num_subareas(); ++s) open_[s] = grid.SubareaSize(s);
 }
 
@@ -20,7 +19,6 @@ bool DroneMap::Apply(CellIndex c, CellState old, CellState s) {
   if (s == CellState::kFrontier) ++frontier_[sub];
   if (s == CellState::kVisited || s == CellState::kObstacle) {
     --open_[sub];
-    --total_open_;
   }
   states_[c] = s;
   return true;

@@ -77,12 +77,4 @@ CellIndex PathPlanner::FirstStepTo(CellIndex c) const {
   return x;
 }
 
-void PathPlanner::PathTo(CellIndex c, std::vector<CellIndex>* path) const {
-  path->clear();
-  for (CellIndex x = c; x != bfs_start_ && x != kNoCell; x = parent_[x]) {
-    path->push_back(x);
-  }
-  std::reverse(path->begin(), path->end());
-}
-
 }  // namespace hexswarm

@@ -34,7 +34,6 @@ class DroneMap {
 
   int OpenCells(SubareaId s) const { return open_[s]; }
   int Frontiers(SubareaId s) const { return frontier_[s]; }
-  int total_open() const { return total_open_; }
 
  private:
   bool Apply(CellIndex c, CellState old, CellState s);
@@ -43,7 +42,6 @@ class DroneMap {
   std::vector<CellState> states_;
   std::vector<int> open_;      // per subarea
   std::vector<int> frontier_;  // per subarea
-  int total_open_ = 0;
 };
 
 }  // namespace hexswarm

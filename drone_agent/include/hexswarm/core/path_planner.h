@@ -35,8 +35,6 @@ class PathPlanner {
   // After Bfs: the first move from the BFS start towards `c` (a reached
   // cell), or `c` itself if it is adjacent; the start if c is the start.
   CellIndex FirstStepTo(CellIndex c) const;
-  // After Bfs: the path after the start up to and including `c`.
-  void PathTo(CellIndex c, std::vector<CellIndex>* path) const;
 
   // Number of cells A* expanded in its last call (for tests and benchmarks).
   int last_expansions() const { return last_expansions_; }
