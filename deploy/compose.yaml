@@ -1,7 +1,9 @@
 # A world and N agents in containers, one vendor per service (podman-compose
 # or docker compose). Build the image first, then run:
 #   podman build -f deploy/Containerfile -t hexswarm .
-#   podman-compose -f deploy/compose.yaml up --abort-on-container-exit --exit-code-from world
+#   podman-compose -f deploy/compose.yaml up -d && podman wait <project>_world_1 && podman logs <project>_world_1
+# (not --abort-on-container-exit: an agent leaving a moment before the world
+# would get the world stopped mid-exit).
 # Add agents by copying a service (ids 0 .. drones-1; the scenario flags of
 # every service must agree). The world prints the run's JSON metrics.
 #

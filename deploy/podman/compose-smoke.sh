@@ -38,11 +38,29 @@ podman build -q -t localhost/hexswarm:latest "$ctx" >/dev/null
 
 cp "$HERE/../compose.yaml" "$HERE/compose.ci.yaml" "$work/"
 
+# Detached, then wait for the world alone: with --abort-on-container-exit an
+# agent that leaves a moment before the world (they all leave when the world
+# ends the run) gets the world stopped mid-exit and the run reported as failed.
+(cd "$work" && podman-compose -p "$project" -f compose.yaml -f compose.ci.yaml up -d) \
+  > "$work/compose.log" 2>&1 || { cat "$work/compose.log"; echo "FAIL: podman-compose up"; exit 1; }
+world="$(podman ps -a --filter "label=io.podman.compose.project=$project" \
+  --filter "label=com.docker.compose.service=world" --format '{{.Names}}')"
+[ -n "$world" ] || { cat "$work/compose.log"; echo "FAIL: no world container"; exit 1; }
 rc=0
-(cd "$work" && timeout 180 podman-compose -p "$project" -f compose.yaml -f compose.ci.yaml up \
-   --abort-on-container-exit --exit-code-from world) > "$work/compose.log" 2>&1 || rc=$?
-echo "compose exit: $rc; log: $work/compose.log"
-grep -E '^\s*"(finished|steps|redundant_visits|trajectory_hash)"' "$work/compose.log" || true
-[ "$rc" -eq 0 ] || exit "$rc"
-grep -qE '^\s*"finished": true' "$work/compose.log" || { echo "FAIL: the world did not finish"; exit 1; }
+code="$(timeout 180 podman wait "$world")" || rc=$?
+[ "$rc" -eq 0 ] && rc="$code"
+# Keep every container's output (world JSON and agent logs) in WORK_DIR.
+for c in $(podman ps -a --filter "label=io.podman.compose.project=$project" --format '{{.Names}}'); do
+  podman logs "$c" > "$work/$c.log" 2>&1 || true
+done
+echo "world exit: $rc; logs: $work/*.log"
+# The agents leave when the world ends the run; each must exit 0.
+for c in $(podman ps -a --filter "label=io.podman.compose.project=$project" --format '{{.Names}}'); do
+  [ "$c" = "$world" ] && continue
+  a="$(timeout 30 podman wait "$c")" || a=timeout
+  [ "$a" = 0 ] || { echo "FAIL: agent container $c exit: $a"; rc=1; }
+done
+grep -E '^\s*"(finished|steps|redundant_visits|trajectory_hash)"' "$work/$world.log" || true
+if [ "$rc" -ne 0 ]; then tail -n 20 "$work"/*.log; exit 1; fi
+grep -qE '^\s*"finished": true' "$work/$world.log" || { echo "FAIL: the world did not finish"; exit 1; }
 echo "OK: the compose run finished"
