@@ -3,10 +3,12 @@
 // its own domain ids and partitions (test_support.h) and waits for discovery
 // by repeating a publication until it is heard, within a generous bound.
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -297,6 +299,51 @@ TEST_P(TransportConformance, EachSendersOrderIsKept) {
   ASSERT_TRUE(RepeatUntil([&] { h_.Pump(); b.Poll(); }, [&] { return b.deltas.size() >= 50; }));
   for (std::size_t i = 0; i < b.deltas.size(); ++i) {
     EXPECT_EQ(b.deltas[i].sequence, first + i);
+  }
+}
+
+// A receiver that waits instead of polling is woken by what arrives, on
+// either domain (map deltas: short range, intents: long range). Each wait
+// may wake early (stragglers of the discovery loop); the last one before the
+// new message is there can only end by the message's notification or by its
+// 30 s timeout, which the bound below tells apart.
+TEST_P(TransportConformance, WaitForMessagesWakesOnArrival) {
+  SwarmTransport* a = h_.Create(1, {1, {1}});
+  Inbox b{h_.Create(2, {2, {1, 2}})};
+  if (GetParam() == "inprocess") {  // delivery is the bus's, between steps
+    EXPECT_FALSE(b.t->WaitForMessages(std::chrono::seconds(30)));
+    return;
+  }
+  ASSERT_TRUE(DeltaHeard(a, 1, {&b}));
+  ASSERT_TRUE(IntentHeard(a, 1, {&b}));
+  using Clock = std::chrono::steady_clock;
+  for (const bool intent : {false, true}) {
+    const std::uint32_t seq = seq_ += 1000;
+    const auto arrived = [&] {
+      return intent ? std::any_of(b.intents.begin(), b.intents.end(),
+                                  [&](const Intent& i) { return i.sequence == seq; })
+                    : std::any_of(b.deltas.begin(), b.deltas.end(),
+                                  [&](const MapDelta& d) { return d.sequence == seq; });
+    };
+    b.Poll();
+    std::thread sender([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      if (intent) {
+        a->PublishIntent(MakeIntent(1, seq));
+      } else {
+        a->PublishMapDelta(Delta(1, seq));
+      }
+    });
+    const auto start = Clock::now();
+    while (!arrived() && Clock::now() - start < std::chrono::seconds(60)) {
+      EXPECT_TRUE(b.t->WaitForMessages(std::chrono::seconds(30)));
+      b.Poll();
+    }
+    const auto waited = Clock::now() - start;
+    sender.join();
+    EXPECT_TRUE(arrived()) << (intent ? "intent" : "map delta");
+    EXPECT_LT(waited, std::chrono::seconds(20))
+        << (intent ? "intent" : "map delta") << ": the wait ended by its timeout, not on arrival";
   }
 }
 

@@ -13,9 +13,8 @@ using std::chrono::milliseconds;
 
 // How long one wait may block before `stop` is looked at again.
 constexpr milliseconds kSlice{100};
-// Lockstep gather: the poll interval starts short and doubles up to the
-// maximum, so that 32 agents waiting on 2 cores do not spin.
-constexpr std::chrono::microseconds kFirstPoll{50};
+// Lockstep gather over a transport that cannot signal arrivals (its
+// WaitForMessages returns at once): the poll interval doubles up to this.
 constexpr std::chrono::microseconds kMaxPoll{1000};
 
 }  // namespace
@@ -82,7 +81,7 @@ AgentNodeResult AgentNode::Run(const std::atomic<bool>& stop) {
 
 void AgentNode::Gather(const std::atomic<bool>& stop) {
   const auto deadline = Clock::now() + options_.gather_timeout;
-  auto poll = kFirstPoll;
+  std::chrono::microseconds poll{50};
   for (;;) {
     gatherer_.AddDeltas(transport_->TakeMapDeltas());
     gatherer_.AddIntents(transport_->TakeIntents());
@@ -96,8 +95,12 @@ void AgentNode::Gather(const std::atomic<bool>& stop) {
       }
       return;
     }
-    std::this_thread::sleep_for(poll);
-    poll = std::min(poll * 2, kMaxPoll);
+    // Blocks until the transport signals an arrival (DDS: a listener on
+    // every reader); a transport that returns at once is polled, backing off.
+    if (!transport_->WaitForMessages(std::min<Clock::duration>(kSlice, deadline - Clock::now()))) {
+      std::this_thread::sleep_for(poll);
+      poll = std::min(poll * 2, kMaxPoll);
+    }
   }
 }
 

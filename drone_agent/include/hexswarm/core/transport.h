@@ -4,6 +4,7 @@
 #ifndef HEXSWARM_CORE_TRANSPORT_H_
 #define HEXSWARM_CORE_TRANSPORT_H_
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,16 @@ class SwarmTransport {
   virtual void PublishIntent(const Intent& intent) = 0;
   virtual std::vector<MapDelta> TakeMapDeltas() = 0;
   virtual std::vector<Intent> TakeIntents() = 0;
+  // Blocks until a message may have arrived since the first Take* after the
+  // previous wait, or `timeout` passed (may return early), and returns true.
+  // A receiver that needs a given set of messages Takes, and waits here while
+  // it is incomplete, instead of polling. Transports whose messages do not
+  // arrive on their own (in-process: the bus delivers between steps) cannot
+  // wait and return false at once.
+  virtual bool WaitForMessages(std::chrono::nanoseconds timeout) {
+    (void)timeout;
+    return false;
+  }
   // Moves this endpoint's short-range traffic to another neighbourhood.
   virtual void SetNeighbourhood(const Neighbourhood& hood) = 0;
   // "inprocess", "fastdds", "cyclonedds".

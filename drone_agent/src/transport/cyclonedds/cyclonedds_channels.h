@@ -87,8 +87,12 @@ template <typename Core>
 class CycloneDdsReader final : public dds::TopicReader<Core> {
  public:
   CycloneDdsReader(std::shared_ptr<CycloneDdsParticipant> participant, const std::string& topic,
-                   const QosProfile& qos, const std::vector<std::string>& partitions)
-      : participant_(std::move(participant)), topic_(topic), qos_(ToEndpointQos(qos)) {
+                   const QosProfile& qos, const std::vector<std::string>& partitions,
+                   std::shared_ptr<dds::DataSignal> arrivals = nullptr)
+      : participant_(std::move(participant)),
+        topic_(topic),
+        qos_(ToEndpointQos(qos)),
+        arrivals_(std::move(arrivals)) {
     Create(partitions);
   }
   ~CycloneDdsReader() override { Destroy(); }
@@ -122,8 +126,19 @@ class CycloneDdsReader final : public dds::TopicReader<Core> {
     subscriber_ = Check(dds_create_subscriber(participant_->get(),
                                               ToPartitionQos(partitions).get(), nullptr),
                         "create_subscriber for " + topic_);
-    reader_ = Check(dds_create_reader(subscriber_, topic, qos_.get(), nullptr),
-                    "create_reader for " + topic_);
+    // The listener only bumps arrivals_ (from Cyclone's receive thread);
+    // dds_delete waits for a running callback, and the reader is deleted
+    // before arrivals_ is released.
+    dds_listener_t* listener = nullptr;
+    if (arrivals_) {
+      listener = dds_create_listener(arrivals_.get());
+      dds_lset_data_available(listener, [](dds_entity_t, void* arg) {
+        static_cast<dds::DataSignal*>(arg)->Notify();
+      });
+    }
+    reader_ = dds_create_reader(subscriber_, topic, qos_.get(), listener);
+    if (listener != nullptr) dds_delete_listener(listener);  // the reader keeps a copy
+    Check(reader_, "create_reader for " + topic_);
     const dds_entity_t unread = Check(
         dds_create_readcondition(reader_, DDS_NOT_READ_SAMPLE_STATE | DDS_ANY_VIEW_STATE |
                                               DDS_ANY_INSTANCE_STATE),
@@ -141,6 +156,7 @@ class CycloneDdsReader final : public dds::TopicReader<Core> {
   std::shared_ptr<CycloneDdsParticipant> participant_;
   std::string topic_;
   QosPtr qos_;
+  std::shared_ptr<dds::DataSignal> arrivals_;
   dds_entity_t subscriber_ = 0;
   dds_entity_t reader_ = 0;
   dds_entity_t waitset_ = 0;

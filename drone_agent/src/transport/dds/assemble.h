@@ -6,7 +6,7 @@
 //   control domain:     tick, observation, move, heartbeat, the global partition
 // Writer<Core> and Reader<Core> are constructed from
 // (participant, topic name, QosProfile, partitions), partitions fixed for
-// their lifetime; MakeParticipant(domain id)
+// their lifetime, readers optionally with a DataSignal to notify; MakeParticipant(domain id)
 // returns the participant handle they take.
 #ifndef HEXSWARM_TRANSPORT_DDS_ASSEMBLE_H_
 #define HEXSWARM_TRANSPORT_DDS_ASSEMBLE_H_
@@ -32,17 +32,20 @@ std::unique_ptr<SwarmTransport> AssembleSwarmTransport(const std::string& vendor
   const auto long_range = make_participant(q.domains.long_range);
   const std::vector<std::string> global{q.partitions.global};
   SwarmChannels ch;
+  ch.arrivals = std::make_shared<DataSignal>();
   // The factories outlive `config`: they keep copies.
   ch.make_delta_writer = [short_range, profile = q.map_delta](const std::vector<std::string>& partitions) {
     return std::unique_ptr<TopicWriter<MapDelta>>(
         std::make_unique<Writer<MapDelta>>(short_range, kMapDeltaTopic, profile, partitions));
   };
-  ch.make_delta_reader = [short_range, profile = q.map_delta](const std::vector<std::string>& partitions) {
-    return std::unique_ptr<TopicReader<MapDelta>>(
-        std::make_unique<Reader<MapDelta>>(short_range, kMapDeltaTopic, profile, partitions));
+  ch.make_delta_reader = [short_range, profile = q.map_delta,
+                          arrivals = ch.arrivals](const std::vector<std::string>& partitions) {
+    return std::unique_ptr<TopicReader<MapDelta>>(std::make_unique<Reader<MapDelta>>(
+        short_range, kMapDeltaTopic, profile, partitions, arrivals));
   };
   ch.intent_writer = std::make_unique<Writer<Intent>>(long_range, kIntentTopic, q.intent, global);
-  ch.intent_reader = std::make_unique<Reader<Intent>>(long_range, kIntentTopic, q.intent, global);
+  ch.intent_reader = std::make_unique<Reader<Intent>>(long_range, kIntentTopic, q.intent, global,
+                                                      ch.arrivals);
   return std::make_unique<DdsSwarmTransport>(vendor, q.partitions, config.neighbourhood,
                                              std::move(ch));
 }

@@ -30,7 +30,7 @@ DdsSwarmTransport::DdsSwarmTransport(std::string implementation, PartitionNames 
       partitions_(std::move(partitions)),
       channels_(std::move(channels)) {
   if (!channels_.make_delta_writer || !channels_.make_delta_reader ||
-      !channels_.intent_writer || !channels_.intent_reader) {
+      !channels_.intent_writer || !channels_.intent_reader || !channels_.arrivals) {
     throw TransportError(implementation_ + ": incomplete swarm channels");
   }
   std::lock_guard<std::mutex> lock(mu_);
@@ -90,8 +90,15 @@ void DdsSwarmTransport::PublishIntent(const Intent& intent) {
   channels_.intent_writer->Write(intent);
 }
 
+void DdsSwarmTransport::MarkSeenLocked() {
+  if (seen_marked_) return;
+  seen_ = channels_.arrivals->count();
+  seen_marked_ = true;
+}
+
 std::vector<MapDelta> DdsSwarmTransport::TakeMapDeltas() {
   std::lock_guard<std::mutex> lock(mu_);
+  MarkSeenLocked();
   std::vector<MapDelta> out;
   for (TopicReader<MapDelta>* reader : listening_) reader->TakeInto(&out);
   SortForDelivery(out);
@@ -100,9 +107,22 @@ std::vector<MapDelta> DdsSwarmTransport::TakeMapDeltas() {
 
 std::vector<Intent> DdsSwarmTransport::TakeIntents() {
   std::lock_guard<std::mutex> lock(mu_);
+  MarkSeenLocked();
   auto out = channels_.intent_reader->Take();
   SortForDelivery(out);
   return out;
+}
+
+bool DdsSwarmTransport::WaitForMessages(std::chrono::nanoseconds timeout) {
+  std::uint64_t seen = 0;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    MarkSeenLocked();  // no Take since the last wait: wait from now
+    seen = seen_;
+    seen_marked_ = false;
+  }
+  channels_.arrivals->WaitChange(seen, timeout);  // not under mu_
+  return true;
 }
 
 void DdsSwarmTransport::SetNeighbourhood(const Neighbourhood& hood) {

@@ -13,6 +13,9 @@
 // bounded: beyond kMaxCachedReaders / kMaxCachedWriters the endpoint unused
 // the longest is deleted.
 //
+// Every reader notifies one DataSignal (SwarmChannels::arrivals), so that
+// WaitForMessages blocks on all of them at once.
+//
 // Long range: intents in the global partition of the long-range domain. No
 // self-delivery. A Take returns its batch ordered by (step, sender,
 // sequence): DDS keeps each sender's order but not the order between
@@ -49,6 +52,7 @@ class DdsSwarmTransport final : public SwarmTransport {
   void PublishIntent(const Intent& intent) override;
   std::vector<MapDelta> TakeMapDeltas() override;
   std::vector<Intent> TakeIntents() override;
+  bool WaitForMessages(std::chrono::nanoseconds timeout) override;
   void SetNeighbourhood(const Neighbourhood& hood) override;
   std::string Implementation() const override { return implementation_; }
 
@@ -63,6 +67,7 @@ class DdsSwarmTransport final : public SwarmTransport {
     std::uint64_t used = 0;  // use_clock_ when last made current
   };
   void UseLocked(const Neighbourhood& hood);
+  void MarkSeenLocked();
   template <typename E, typename F>
   E* Ensure(std::map<std::int32_t, Cached<E>>* cache, std::int32_t zone, std::size_t cap,
             const F& make, std::uint64_t* created);
@@ -78,6 +83,10 @@ class DdsSwarmTransport final : public SwarmTransport {
   std::vector<std::int32_t> listen_zones_;           // sorted, unique
   std::int32_t own_zone_ = 0;
   std::uint64_t use_clock_ = 0;
+  // arrivals count at the first Take after the last wait (what that wait
+  // compares with, so that nothing notified during the Takes is missed).
+  std::uint64_t seen_ = 0;
+  bool seen_marked_ = false;
   std::uint64_t writers_created_ = 0;
   std::uint64_t readers_created_ = 0;
 };

@@ -13,6 +13,7 @@
 
 #include "hexswarm/core/messages.h"
 #include "hexswarm/transport/world_link.h"
+#include "transport/dds/data_signal.h"
 
 namespace hexswarm::dds {
 
@@ -25,6 +26,8 @@ class TopicWriter {
 };
 
 // Readers never return what their own participant wrote (no self-delivery).
+// A reader created with a DataSignal notifies it whenever data arrives (from
+// the vendor's listener), in addition to waking its own Wait.
 template <typename T>
 class TopicReader {
  public:
@@ -58,6 +61,8 @@ struct SwarmChannels {
   ReaderFactory<MapDelta> make_delta_reader;  // one per zone listened to
   std::unique_ptr<TopicWriter<Intent>> intent_writer;
   std::unique_ptr<TopicReader<Intent>> intent_reader;
+  // Notified by every reader above when data arrives.
+  std::shared_ptr<DataSignal> arrivals;
 };
 
 struct AgentChannels {

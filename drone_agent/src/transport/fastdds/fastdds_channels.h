@@ -16,6 +16,7 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 
@@ -84,11 +85,13 @@ template <typename Core>
 class FastDdsReader final : public dds::TopicReader<Core> {
  public:
   FastDdsReader(std::shared_ptr<FastDdsParticipant> participant, const std::string& topic,
-                const QosProfile& qos, const std::vector<std::string>& partitions)
+                const QosProfile& qos, const std::vector<std::string>& partitions,
+                std::shared_ptr<dds::DataSignal> arrivals = nullptr)
       : participant_(std::move(participant)),
         topic_(topic),
         own_prefix_(participant_->get()->guid().guidPrefix),
-        qos_(ToDataReaderQos(qos)) {
+        qos_(ToDataReaderQos(qos)),
+        listener_(std::move(arrivals)) {
     Create(partitions);
   }
   ~FastDdsReader() override { Destroy(); }
@@ -114,8 +117,14 @@ class FastDdsReader final : public dds::TopicReader<Core> {
   void Create(const std::vector<std::string>& partitions) {
     subscriber_ = CheckCreated(participant_->get()->create_subscriber(ToSubscriberQos(partitions)),
                                "create_subscriber for " + topic_);
+    // The listener only bumps the arrivals signal (from Fast DDS's receive
+    // thread); the reader is deleted before listener_.
+    const bool signal = listener_.arrivals != nullptr;
     reader_ = CheckCreated(
-        subscriber_->create_datareader(TopicOf<Core>(*participant_, topic_), qos_),
+        subscriber_->create_datareader(TopicOf<Core>(*participant_, topic_), qos_,
+                                       signal ? &listener_ : nullptr,
+                                       signal ? eprosima::fastdds::dds::StatusMask::data_available()
+                                              : eprosima::fastdds::dds::StatusMask::none()),
         "create_datareader for " + topic_);
   }
   void Destroy() {
@@ -130,6 +139,12 @@ class FastDdsReader final : public dds::TopicReader<Core> {
   std::string topic_;
   eprosima::fastrtps::rtps::GuidPrefix_t own_prefix_;
   eprosima::fastdds::dds::DataReaderQos qos_;
+  struct Listener final : eprosima::fastdds::dds::DataReaderListener {
+    explicit Listener(std::shared_ptr<dds::DataSignal> a) : arrivals(std::move(a)) {}
+    void on_data_available(eprosima::fastdds::dds::DataReader*) override { arrivals->Notify(); }
+    std::shared_ptr<dds::DataSignal> arrivals;
+  };
+  Listener listener_;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   typename Wire<Core>::Type sample_;  // reused: its sequences keep their capacity
