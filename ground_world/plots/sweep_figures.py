@@ -19,13 +19,12 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sweep_data as sd  # noqa: E402
 
 
-def grouped_boxes(groups, algorithms, series, metric, xlabel, title, out_base):
-    """groups: x labels; series(alg, group) -> list of values."""
-    fig, ax = plt.subplots(figsize=(min(13.0, max(7.0, 0.45 * len(groups) * len(algorithms) + 2)), 5.0))
+def draw_boxes(ax, groups, algorithms, series):
+    """Side-by-side boxes of each algorithm per group on `ax`; returns
+    (runs that hit the step limit, every value drawn)."""
     n = len(algorithms)
     width = 0.8 / n
-    unfinished = 0
-    whisker_top, everything = 0.0, []
+    unfinished, everything = 0, []
     for i, alg in enumerate(algorithms):
         data, pos = [], []
         for g_index, g in enumerate(groups):
@@ -43,16 +42,17 @@ def grouped_boxes(groups, algorithms, series, metric, xlabel, title, out_base):
             box.set_alpha(0.85)
         for med in bp["medians"]:
             med.set_color("black")
-        for wk in bp["whiskers"]:
-            whisker_top = max(whisker_top, max(wk.get_ydata()))
         everything += [v for vals in data for v in vals]
     ax.set_xticks(range(len(groups)))
     ax.set_xticklabels([str(g) for g in groups])
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(sd.LABELS[metric])
-    # Runs stuck at the step limit (re-visits ~50 per cell) would squash the
-    # boxes of the others: a wide range gets a log axis, with plain numbers.
     ax.grid(axis="y", alpha=0.3, which="both")
+    return unfinished, everything
+
+
+def scale_y(ax, metric, everything):
+    """Runs stuck at the step limit (re-visits ~50 per cell) would squash the
+    boxes of the others: a wide range gets a log axis, with plain numbers.
+    Returns whether the axis is logarithmic."""
     positive = [v for v in everything if v > 0]
     if positive and max(positive) / max(1e-9, float(np.median(positive))) > 8:
         ax.set_yscale("log")
@@ -61,18 +61,63 @@ def grouped_boxes(groups, algorithms, series, metric, xlabel, title, out_base):
         ticks = [t for t in (0.25, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)
                  if min(positive) / 1.5 <= t <= max(positive) * 1.5]
         ax.set_yticks(ticks)
-        ax.set_ylabel(ax.get_ylabel() + ", log scale")
-    elif metric == sd.REEXPLORED:
+        return True
+    if metric == sd.REEXPLORED:
         ax.set_ylim(bottom=0)
-    note = f"\n({unfinished} runs hit the step limit)" if unfinished else ""
-    ax.set_title(title + note, fontsize=10)
-    ax.legend(handles=[Patch(facecolor=sd.COLOURS[a], label=a) for a in algorithms],
-              fontsize=8, ncol=len(algorithms), loc="upper center",
-              bbox_to_anchor=(0.5, -0.14), frameon=False)
-    fig.tight_layout()
+    return False
+
+
+def save(fig, out_base):
     for ext in ("png", "svg"):
         fig.savefig(f"{out_base}.{ext}", dpi=130)
     plt.close(fig)
+
+
+def legend(fig, algorithms):
+    fig.legend(handles=[Patch(facecolor=sd.COLOURS[a], label=a) for a in algorithms],
+               fontsize=8, ncol=len(algorithms), loc="lower center", frameon=False)
+
+
+def grouped_boxes(groups, algorithms, series, metric, xlabel, title, out_base):
+    """groups: x labels; series(alg, group) -> (list of values, runs unfinished)."""
+    fig, ax = plt.subplots(figsize=(min(13.0, max(7.0, 0.45 * len(groups) * len(algorithms) + 2)), 5.0))
+    unfinished, everything = draw_boxes(ax, groups, algorithms, series)
+    ax.set_xlabel(xlabel)
+    log = scale_y(ax, metric, everything)
+    ax.set_ylabel(sd.LABELS[metric] + (", log scale" if log else ""))
+    note = f"\n({unfinished} runs hit the step limit)" if unfinished else ""
+    ax.set_title(title + note, fontsize=10)
+    legend(fig, algorithms)
+    fig.tight_layout(rect=(0, 0.05, 1, 1))
+    save(fig, out_base)
+
+
+def panel_boxes(panels, groups, algorithms, series, metric, xlabel, title, out_base):
+    """One small box plot per panel (shared y axis), x = groups:
+    series(alg, panel, group) -> (list of values, runs unfinished)."""
+    cols = min(4, len(panels))
+    rows = (len(panels) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols + 1, 3.0 * rows + 1.2),
+                             sharey=True, squeeze=False)
+    unfinished, everything = 0, []
+    for ax, panel in zip(axes.flat, panels):
+        unf, vals = draw_boxes(ax, groups, algorithms,
+                               lambda alg, g, panel=panel: series(alg, panel, g))
+        unfinished += unf
+        everything += vals
+        ax.set_title(str(panel), fontsize=9)
+        ax.set_xlabel(xlabel, fontsize=8)
+    for ax in list(axes.flat)[len(panels):]:
+        ax.set_visible(False)
+    log = scale_y(axes.flat[0], metric, everything)
+    for r in range(rows):
+        axes[r][0].set_ylabel(sd.LABELS[metric].splitlines()[0] + (" (log)" if log else ""),
+                              fontsize=8)
+    note = f" ({unfinished} runs hit the step limit)" if unfinished else ""
+    fig.suptitle(title + note, fontsize=10)
+    legend(fig, algorithms)
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
+    save(fig, out_base)
 
 
 def values(rows, metric):
@@ -117,16 +162,14 @@ def main(argv):
     if sub:
         ks = sorted({r["subarea"] for r in sub})
         drones = sorted({r["drones"] for r in sub})
-        groups = [f"{d} drones, k={k}" for d in drones for k in ks]
 
-        def series_sub(alg, g):
-            dd, kk = g.split(" drones, k=")
-            return values(sd.select(sub, algorithm=alg, drones=int(dd), subarea=int(kk)),
-                          sd.REEXPLORED)
-        grouped_boxes(groups, ["qrnn-src", "hrnn-src"], series_sub, sd.REEXPLORED,
-                      "drones and subarea side k (k*k cells on both grids)",
-                      "Square (qrnn-src) vs hex (hrnn-src) at equal subarea cell counts",
-                      os.path.join(fig_dir, "hex_vs_square_equal_subareas"))
+        def series_sub(alg, panel, k):
+            return values(sd.select(sub, algorithm=alg, drones=int(panel.split()[0]),
+                                    subarea=int(k)), sd.REEXPLORED)
+        panel_boxes([f"{d} drones" for d in drones], ks, ["qrnn-src", "hrnn-src"], series_sub,
+                    sd.REEXPLORED, "subarea side k (k*k cells on both grids)",
+                    "Square (qrnn-src) vs hex (hrnn-src) at equal subarea cell counts",
+                    os.path.join(fig_dir, "hex_vs_square_equal_subareas"))
     print(f"figures in {fig_dir}")
 
 
