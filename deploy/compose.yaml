@@ -1,5 +1,6 @@
 # A world and N agents in containers, one vendor per service (podman-compose
-# or docker compose). Build the image first, then run:
+# or docker compose; docker compose names containers <project>-world-1).
+# Build the image first, then run:
 #   podman build -f deploy/Containerfile -t hexswarm .
 #   podman-compose -f deploy/compose.yaml up -d && podman wait <project>_world_1 && podman logs <project>_world_1
 # (not --abort-on-container-exit: an agent leaving a moment before the world

@@ -43,23 +43,37 @@ cp "$HERE/../compose.yaml" "$HERE/compose.ci.yaml" "$work/"
 # ends the run) gets the world stopped mid-exit and the run reported as failed.
 (cd "$work" && podman-compose -p "$project" -f compose.yaml -f compose.ci.yaml up -d) \
   > "$work/compose.log" 2>&1 || { cat "$work/compose.log"; echo "FAIL: podman-compose up"; exit 1; }
-world="$(podman ps -a --filter "label=io.podman.compose.project=$project" \
-  --filter "label=com.docker.compose.service=world" --format '{{.Names}}')"
+containers() {
+  podman ps -a --filter "label=io.podman.compose.project=$project" "$@" --format '{{.Names}}'
+}
+world="$(containers --filter "label=com.docker.compose.service=world")" ||
+  { echo "FAIL: podman ps"; exit 1; }
 [ -n "$world" ] || { cat "$work/compose.log"; echo "FAIL: no world container"; exit 1; }
+# One deadline for all the waits, well inside ctest's TIMEOUT (240 s) so that
+# the EXIT trap always gets to remove the containers and the network. The world
+# gives up by itself after its --timeout 120.
+deadline=$((SECONDS + 160))
+left() { local n=$((deadline - SECONDS)); [ "$n" -gt 1 ] && echo "$n" || echo 1; }
 rc=0
-code="$(timeout 180 podman wait "$world")" || rc=$?
-[ "$rc" -eq 0 ] && rc="$code"
-# Keep every container's output (world JSON and agent logs) in WORK_DIR.
-for c in $(podman ps -a --filter "label=io.podman.compose.project=$project" --format '{{.Names}}'); do
+code="$(timeout "$(left)" podman wait "$world")" || code=timeout
+case "$code" in ''|*[!0-9]*) rc=1 ;; *) rc="$code" ;; esac
+echo "world exit: $code"
+# The agents leave when the world ends the run; each must exit 0. If the world
+# did not end, stop them all instead of waiting for each.
+if [ "$code" = timeout ]; then
+  containers | xargs -r podman stop -t 2 >/dev/null 2>&1 || true
+else
+  for c in $(containers); do
+    [ "$c" = "$world" ] && continue
+    a="$(timeout "$(left)" podman wait "$c")" || a=timeout
+    [ "$a" = 0 ] || { echo "FAIL: agent container $c exit: $a"; rc=1; }
+  done
+fi
+# Then keep every container's whole output (world JSON, agent summaries).
+for c in $(containers); do
   podman logs "$c" > "$work/$c.log" 2>&1 || true
 done
-echo "world exit: $rc; logs: $work/*.log"
-# The agents leave when the world ends the run; each must exit 0.
-for c in $(podman ps -a --filter "label=io.podman.compose.project=$project" --format '{{.Names}}'); do
-  [ "$c" = "$world" ] && continue
-  a="$(timeout 30 podman wait "$c")" || a=timeout
-  [ "$a" = 0 ] || { echo "FAIL: agent container $c exit: $a"; rc=1; }
-done
+echo "logs: $work/*.log"
 grep -E '^\s*"(finished|steps|redundant_visits|trajectory_hash)"' "$work/$world.log" || true
 if [ "$rc" -ne 0 ]; then tail -n 20 "$work"/*.log; exit 1; fi
 grep -qE '^\s*"finished": true' "$work/$world.log" || { echo "FAIL: the world did not finish"; exit 1; }
