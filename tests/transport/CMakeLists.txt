@@ -19,6 +19,8 @@ endfunction()
 hexswarm_transport_test(qos_loader_test unit hexswarm::qos)
 hexswarm_transport_test(transport_factory_test unit hexswarm::transport_dds)
 hexswarm_transport_test(in_process_world_link_test unit hexswarm::world_link_inprocess)
+# The vendor-free DDS layer over fake channels.
+hexswarm_transport_test(dds_swarm_transport_test unit hexswarm_transport_dds_common)
 
 if(HEXSWARM_WITH_FASTDDS)
   hexswarm_transport_test(fastdds_conversions_test unit hexswarm_fastdds_internal)

@@ -55,7 +55,12 @@ class CycloneDdsWriter final : public dds::TopicWriter<Core> {
   CycloneDdsWriter(std::shared_ptr<CycloneDdsParticipant> participant, const std::string& topic,
                    const QosProfile& qos, const std::vector<std::string>& partitions)
       : participant_(std::move(participant)), topic_(topic), qos_(ToEndpointQos(qos)) {
-    Create(partitions);
+    try {
+      Create(partitions);
+    } catch (...) {  // no half-made publisher left behind
+      if (publisher_ > 0) dds_delete(publisher_);
+      throw;
+    }
   }
   ~CycloneDdsWriter() override { dds_delete(publisher_); }  // with its writer
 
@@ -93,7 +98,12 @@ class CycloneDdsReader final : public dds::TopicReader<Core> {
         topic_(topic),
         qos_(ToEndpointQos(qos)),
         arrivals_(std::move(arrivals)) {
-    Create(partitions);
+    try {
+      Create(partitions);
+    } catch (...) {  // no half-made reader left behind, nor its listener's arg
+      Destroy();
+      throw;
+    }
   }
   ~CycloneDdsReader() override { Destroy(); }
 
@@ -132,7 +142,7 @@ class CycloneDdsReader final : public dds::TopicReader<Core> {
     dds_listener_t* listener = nullptr;
     if (arrivals_) {
       listener = dds_create_listener(arrivals_.get());
-      dds_lset_data_available(listener, [](dds_entity_t, void* arg) {
+      dds_lset_data_available(listener, [](dds_entity_t, void* arg) noexcept {
         static_cast<dds::DataSignal*>(arg)->Notify();
       });
     }
@@ -148,8 +158,8 @@ class CycloneDdsReader final : public dds::TopicReader<Core> {
   }
 
   void Destroy() {
-    dds_delete(waitset_);
-    dds_delete(subscriber_);  // with its reader and read condition
+    if (waitset_ > 0) dds_delete(waitset_);
+    if (subscriber_ > 0) dds_delete(subscriber_);  // with its reader and read condition
     waitset_ = subscriber_ = reader_ = 0;
   }
 

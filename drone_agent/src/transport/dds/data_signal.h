@@ -7,6 +7,7 @@
 #ifndef HEXSWARM_TRANSPORT_DDS_DATA_SIGNAL_H_
 #define HEXSWARM_TRANSPORT_DDS_DATA_SIGNAL_H_
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -16,7 +17,9 @@ namespace hexswarm::dds {
 
 class DataSignal {
  public:
-  void Notify() {
+  // noexcept: called from the vendors' receive threads (through C frames for
+  // Cyclone), where an exception must not unwind; a failing mutex terminates.
+  void Notify() noexcept {
     {
       std::lock_guard<std::mutex> lock(mu_);
       ++count_;
@@ -29,8 +32,11 @@ class DataSignal {
     return count_;
   }
 
-  // Until count() differs from `seen` or `timeout` passed; true if it does.
+  // Until count() differs from `seen` or `timeout` passed (at most an hour:
+  // wait_for overflows on huge durations); true if it does.
   bool WaitChange(std::uint64_t seen, std::chrono::nanoseconds timeout) {
+    timeout = std::clamp<std::chrono::nanoseconds>(timeout, std::chrono::nanoseconds(0),
+                                                   std::chrono::hours(1));
     std::unique_lock<std::mutex> lock(mu_);
     return cv_.wait_for(lock, timeout, [&] { return count_ != seen; });
   }

@@ -141,7 +141,9 @@ class FastDdsReader final : public dds::TopicReader<Core> {
   eprosima::fastdds::dds::DataReaderQos qos_;
   struct Listener final : eprosima::fastdds::dds::DataReaderListener {
     explicit Listener(std::shared_ptr<dds::DataSignal> a) : arrivals(std::move(a)) {}
-    void on_data_available(eprosima::fastdds::dds::DataReader*) override { arrivals->Notify(); }
+    void on_data_available(eprosima::fastdds::dds::DataReader*) noexcept override {
+      arrivals->Notify();
+    }
     std::shared_ptr<dds::DataSignal> arrivals;
   };
   Listener listener_;
