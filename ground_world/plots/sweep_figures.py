@@ -19,6 +19,10 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sweep_data as sd  # noqa: E402
 
 
+# Room below the axes for the figure legend (one row of 8 pt entries).
+LEGEND_INCHES = 0.35
+
+
 def draw_boxes(ax, groups, algorithms, series):
     """Side-by-side boxes of each algorithm per group on `ax`; returns
     (runs that hit the step limit, every value drawn)."""
@@ -88,16 +92,20 @@ def grouped_boxes(groups, algorithms, series, metric, xlabel, title, out_base):
     note = f"\n({unfinished} runs hit the step limit)" if unfinished else ""
     ax.set_title(title + note, fontsize=10)
     legend(fig, algorithms)
-    fig.tight_layout(rect=(0, 0.05, 1, 1))
+    fig.tight_layout(rect=(0, LEGEND_INCHES / fig.get_figheight(), 1, 1))
     save(fig, out_base)
 
 
 def panel_boxes(panels, groups, algorithms, series, metric, xlabel, title, out_base):
     """One small box plot per panel (shared y axis), x = groups:
     series(alg, panel, group) -> (list of values, runs unfinished)."""
+    if not panels:
+        return
     cols = min(4, len(panels))
     rows = (len(panels) + cols - 1) // cols
-    fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols + 1, 3.0 * rows + 1.2),
+    height = 3.0 * rows + 1.2
+    # At least 7 in wide so that the title fits with one or two panels.
+    fig, axes = plt.subplots(rows, cols, figsize=(max(7.0, 3.2 * cols + 1), height),
                              sharey=True, squeeze=False)
     unfinished, everything = 0, []
     for ax, panel in zip(axes.flat, panels):
@@ -116,7 +124,7 @@ def panel_boxes(panels, groups, algorithms, series, metric, xlabel, title, out_b
     note = f" ({unfinished} runs hit the step limit)" if unfinished else ""
     fig.suptitle(title + note, fontsize=10)
     legend(fig, algorithms)
-    fig.tight_layout(rect=(0, 0.04, 1, 1))
+    fig.tight_layout(rect=(0, LEGEND_INCHES / height, 1, 1))
     save(fig, out_base)
 
 
