@@ -41,18 +41,15 @@ std::string Vendor() {
 class Rogue {
  public:
   Rogue(const Scenario& scenario, const RunNaming& naming)
-      : grid_(scenario.grid), cells_(grid_.num_cells()), drones_(scenario.drones) {
+      : grid_(scenario.grid), cells_(grid_.num_cells()) {
     const ZoneMap zones(grid_, scenario.agent.radius);
     for (int z = 0; z < zones.zones_x() * zones.zones_y(); ++z) {
       DdsEndpointConfig c = MakeRunConfig(naming, 999);
       c.neighbourhood = Neighbourhood{z, {z}};
-      // The agents' map-delta readers are transient_local, so a volatile
-      // writer would never match them (offered durability below requested:
-      // the first version of this test was volatile, and none of its deltas
-      // ever reached an agent). History 1: a reader created later for a zone
-      // gets one rogue sample per spoofed key, not a burst that could push a
-      // real sample of the same key out of its keep_last depth.
-      c.qos.map_delta.depth = 1;
+      // The profile's QoS, transient_local like the agents' readers: a
+      // volatile writer never matches them (offered durability below
+      // requested; the first version of this test was volatile, and none of
+      // its deltas ever reached an agent).
       zone_tx_.push_back(CreateSwarmTransport(Vendor(), c));
     }
     link_ = CreateAgentWorldLink(Vendor(), MakeRunConfig(naming, 999));
@@ -78,42 +75,29 @@ class Rogue {
 
  private:
   void Publish(Step t) {
-    // Every spoofed delta carries a sequence no real drone reaches: the
-    // lockstep gatherer waits for (sender, sequence) pairs, so a spoof with a
-    // real drone's next sequence could stand in for the real delta (there is
-    // no authentication without DDS Security).
-    MapDelta bad_cell;  // a real drone, a cell outside the map
-    bad_cell.sender = 0;
-    bad_cell.sequence = 1u << 30;
+    // Spoofed deltas claim an id no drone has (77): a delta in a real
+    // drone's name shares that drone's DDS instance (the key is the sender),
+    // and such writes were seen to delay the real drones' messages by up to
+    // the gather timeout (a weakness of DDS without Security, noted in
+    // docs/DRILLS.md; not what this test is about). The agent checks a
+    // delta's shape before its sender, so each fault is still counted as
+    // itself.
+    MapDelta bad_cell;  // a cell outside the map
+    bad_cell.sender = 77;
     bad_cell.step = t;
-    bad_cell.sender_cell = 3;
+    bad_cell.sender_cell = -1;  // no sender cell: no radius filter before validation
     bad_cell.cells = {CellUpdate{cells_ + 5, CellState::kObstacle}};
-    MapDelta unknown = bad_cell;  // a drone that does not exist
-    unknown.sender = 77;
+    MapDelta unknown = bad_cell;  // well formed, from a drone that does not exist
+    unknown.sender_cell = 3;
     unknown.cells = {CellUpdate{4, CellState::kObstacle}};
-    // More cells than the map has, in every real drone's name and with no
-    // sender cell: a receiver passes a delta on to validation only if its
-    // sender's zone is audible (the gatherer) and its sender cell, when it is
-    // a cell, within the radius (the agent).
-    std::vector<MapDelta> oversize;
-    for (DroneId d = 0; d < drones_; ++d) {
-      MapDelta o = unknown;
-      o.sender = d;
-      o.sender_cell = -1;
-      o.cells.assign(static_cast<std::size_t>(cells_) + 1, CellUpdate{4, CellState::kObstacle});
-      oversize.push_back(std::move(o));
-    }
-    // Map deltas that spoof a real drone's key share its instance. With a
-    // deep transient_local rogue history, a reader created on a zone change
-    // got the rogue's whole history in that instance at once, which pushed
-    // the real sample out of the keep_last depth (seen as gather timeouts
-    // when readers were recreated on every zone change); hence depth 1 above.
+    MapDelta oversize = bad_cell;  // more cells than the map has
+    oversize.cells.assign(static_cast<std::size_t>(cells_) + 1, CellUpdate{4, CellState::kObstacle});
     for (auto& tx : zone_tx_) {
       tx->PublishMapDelta(bad_cell);
       tx->PublishMapDelta(unknown);
-      for (const MapDelta& o : oversize) tx->PublishMapDelta(o);
+      tx->PublishMapDelta(oversize);
     }
-    Intent bad = Intent{3, 0, t, cells_ + 9, 0, 0, 0, -1, 0, -1};  // cell outside the map
+    Intent bad = Intent{77, 0, t, cells_ + 9, 0, 0, 0, -1, 0, -1};  // cell outside the map
     Intent spoof = Intent{500, 1, t, 4, 0, 4, 0, -1, 0, -1};       // unknown id
     Intent future = Intent{1, 1u << 30, t + 1000, 4, 0, 4, 0, -1, 0, -1};  // absurd step
     zone_tx_[0]->PublishIntent(bad);
@@ -134,7 +118,6 @@ class Rogue {
 
   Grid grid_;
   int cells_;
-  int drones_;
   std::vector<std::unique_ptr<SwarmTransport>> zone_tx_;
   std::unique_ptr<AgentWorldLink> link_;
   std::vector<Intent> seen_;

@@ -40,11 +40,9 @@ DroneAgent::DroneAgent(const Grid& grid, const AgentParams& params, DroneId id,
       last_intent_seq_(static_cast<std::size_t>(num_drones), -1) {}
 
 bool DroneAgent::Valid(const MapDelta& delta) {
+  // The message's shape first, then who sent it: a malformed delta is counted
+  // as such whatever id it claims.
   const int n = grid_->num_cells();
-  if (delta.sender < 0 || delta.sender >= num_drones_) {
-    ++drops_.bad_sender;
-    return false;
-  }
   if (delta.cells.size() > static_cast<std::size_t>(n)) {
     ++drops_.oversize;
     return false;
@@ -59,6 +57,10 @@ bool DroneAgent::Valid(const MapDelta& delta) {
       return false;
     }
   }
+  if (delta.sender < 0 || delta.sender >= num_drones_) {
+    ++drops_.bad_sender;
+    return false;
+  }
   std::int64_t& last = last_delta_seq_[delta.sender];
   if (static_cast<std::int64_t>(delta.sequence) <= last) {
     ++drops_.stale;
@@ -69,11 +71,8 @@ bool DroneAgent::Valid(const MapDelta& delta) {
 }
 
 bool DroneAgent::Valid(const Intent& intent) {
+  // As for deltas: the message's shape first, then who sent it.
   const int n = grid_->num_cells();
-  if (intent.sender < 0 || intent.sender >= num_drones_) {
-    ++drops_.bad_sender;
-    return false;
-  }
   const auto bad_sub = [&](SubareaId s) {
     return s != kNoSubarea && (s < 0 || s >= grid_->num_subareas());
   };
@@ -83,6 +82,10 @@ bool DroneAgent::Valid(const Intent& intent) {
       bad_sub(intent.target_subarea) || bad_sub(intent.current_subarea) ||
       intent.target_unexplored > n || intent.current_unexplored > n) {
     ++drops_.bad_cell;
+    return false;
+  }
+  if (intent.sender < 0 || intent.sender >= num_drones_) {
+    ++drops_.bad_sender;
     return false;
   }
   std::int64_t& last = last_intent_seq_[intent.sender];
