@@ -54,7 +54,6 @@ world="$(containers --filter "label=com.docker.compose.service=world")" ||
 # gives up by itself after its --timeout 120.
 deadline=$((SECONDS + 160))
 left() { local n=$((deadline - SECONDS)); [ "$n" -gt 1 ] && echo "$n" || echo 1; }
-rc=0
 code="$(timeout "$(left)" podman wait "$world")" || code=timeout
 case "$code" in ''|*[!0-9]*) rc=1 ;; *) rc="$code" ;; esac
 echo "world exit: $code"

@@ -57,17 +57,7 @@ bool DroneAgent::Valid(const MapDelta& delta) {
       return false;
     }
   }
-  if (delta.sender < 0 || delta.sender >= num_drones_) {
-    ++drops_.bad_sender;
-    return false;
-  }
-  std::int64_t& last = last_delta_seq_[delta.sender];
-  if (static_cast<std::int64_t>(delta.sequence) <= last) {
-    ++drops_.stale;
-    return false;
-  }
-  last = delta.sequence;
-  return true;
+  return KnownAndFresh(delta.sender, delta.sequence, &last_delta_seq_);
 }
 
 bool DroneAgent::Valid(const Intent& intent) {
@@ -84,16 +74,21 @@ bool DroneAgent::Valid(const Intent& intent) {
     ++drops_.bad_cell;
     return false;
   }
-  if (intent.sender < 0 || intent.sender >= num_drones_) {
+  return KnownAndFresh(intent.sender, intent.sequence, &last_intent_seq_);
+}
+
+bool DroneAgent::KnownAndFresh(DroneId sender, std::uint32_t sequence,
+                               std::vector<std::int64_t>* last) {
+  if (sender < 0 || sender >= num_drones_) {
     ++drops_.bad_sender;
     return false;
   }
-  std::int64_t& last = last_intent_seq_[intent.sender];
-  if (static_cast<std::int64_t>(intent.sequence) <= last) {
+  std::int64_t& newest = (*last)[static_cast<std::size_t>(sender)];
+  if (static_cast<std::int64_t>(sequence) <= newest) {
     ++drops_.stale;
     return false;
   }
-  last = intent.sequence;
+  newest = sequence;
   return true;
 }
 

@@ -14,7 +14,9 @@ using std::chrono::milliseconds;
 // How long one wait may block before `stop` is looked at again.
 constexpr milliseconds kSlice{100};
 // Lockstep gather over a transport that cannot signal arrivals (its
-// WaitForMessages returns at once): the poll interval doubles up to this.
+// WaitForMessages returns at once): the poll interval starts short and
+// doubles up to the maximum.
+constexpr std::chrono::microseconds kFirstPoll{50};
 constexpr std::chrono::microseconds kMaxPoll{1000};
 
 }  // namespace
@@ -81,7 +83,7 @@ AgentNodeResult AgentNode::Run(const std::atomic<bool>& stop) {
 
 void AgentNode::Gather(const std::atomic<bool>& stop) {
   const auto deadline = Clock::now() + options_.gather_timeout;
-  std::chrono::microseconds poll{50};
+  auto poll = kFirstPoll;
   for (;;) {
     gatherer_.AddDeltas(transport_->TakeMapDeltas());
     gatherer_.AddIntents(transport_->TakeIntents());

@@ -89,7 +89,7 @@ SweepPreset Paper() {
 
 // The paper's design (every drone count on 40x40, the grid study at 50
 // drones, 20 held-out environments) on a coarser parameter grid and 3
-// selection environments: what this 2-core machine runs in about 15 minutes.
+// selection environments (its wall time here: docs/PERFORMANCE.md, "Sweep").
 SweepPreset Reduced() {
   SweepPreset p = Paper();
   p.name = "reduced";

@@ -101,6 +101,9 @@ class DroneAgent {
 
   bool Valid(const MapDelta& d);
   bool Valid(const Intent& i);
+  // The checks both kinds end with: a known sender, and a sequence newer than
+  // the last accepted from it (in `last`, which it then becomes).
+  bool KnownAndFresh(DroneId sender, std::uint32_t sequence, std::vector<std::int64_t>* last);
   void ProcessInbox(const Inbox& inbox);
   void Learn(CellIndex c, CellState s, bool own);
   void Sense(const Observation& obs);
