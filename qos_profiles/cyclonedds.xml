@@ -12,9 +12,13 @@
   AllowMulticast true and no Peers.
 
   Internal: socket buffers up to 4 MiB (the 208 KiB default overflowed with
-  33 processes on loopback). Heartbeat and NACK delay stay at Cyclone's
-  100 ms: 20 ms / 1 ms cut the 8-agent p99 step from 197 to 20 ms but halved
-  32-agent throughput (15 -> 8 steps/s, CPU-bound on 2 cores).
+  33 processes on loopback). NackDelay 1 ms (default 100 ms): a reader that
+  learns from a heartbeat that it missed a sample (a reader created just
+  after the sample was written) asks for it at once instead of 100 ms later;
+  it costs nothing measurable at 32 agents and removes most 100 ms step
+  stalls (docs/PERFORMANCE.md). The heartbeat interval stays at Cyclone's
+  100 ms: 20 ms doubles 8-agent lockstep but slows 32 single-drone
+  processes, which are CPU-bound on 2 cores.
 -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
@@ -35,6 +39,7 @@
     <Internal>
       <SocketReceiveBufferSize min="default" max="4MB"/>
       <SocketSendBufferSize min="default" max="4MB"/>
+      <NackDelay>1ms</NackDelay>
     </Internal>
   </Domain>
 </CycloneDDS>

@@ -11,8 +11,9 @@ namespace hexswarm {
 namespace {
 
 std::string MessageOf(const std::string& vendor) {
+  const DdsEndpointConfig config;  // a named default (GCC 12 -O2 warns on the temporary)
   try {
-    CreateSwarmTransport(vendor, DdsEndpointConfig{});
+    CreateSwarmTransport(vendor, config);
   } catch (const TransportError& e) {
     return e.what();
   }
@@ -30,8 +31,9 @@ TEST(TransportFactory, UnknownVendorThrowsListingWhatIsBuilt) {
   const std::string msg = MessageOf("opensplice");
   EXPECT_NE(msg.find("'opensplice'"), std::string::npos) << msg;
   for (const auto& v : AvailableVendors()) EXPECT_NE(msg.find(v), std::string::npos) << msg;
-  EXPECT_THROW(CreateAgentWorldLink("opensplice", DdsEndpointConfig{}), TransportError);
-  EXPECT_THROW(CreateWorldAgentLink("", DdsEndpointConfig{}), TransportError);
+  const DdsEndpointConfig config;
+  EXPECT_THROW(CreateAgentWorldLink("opensplice", config), TransportError);
+  EXPECT_THROW(CreateWorldAgentLink("", config), TransportError);
   EXPECT_THROW(ResolveVendor("inprocess"), TransportError);
 }
 

@@ -7,6 +7,7 @@ add_executable(hexswarm_unit_tests
   link_failures_test.cc
   scenario_loader_test.cc
   rnn_coordinator_test.cc
+  zones_test.cc
 )
 target_include_directories(hexswarm_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(hexswarm_unit_tests PRIVATE

@@ -4,6 +4,7 @@
 #include <ostream>
 #include <string>
 #include <thread>
+#include <utility>
 
 namespace hexswarm {
 namespace {
@@ -18,6 +19,10 @@ constexpr milliseconds kSlice{100};
 // doubles up to the maximum.
 constexpr std::chrono::microseconds kFirstPoll{50};
 constexpr std::chrono::microseconds kMaxPoll{1000};
+// Zones within this many moves are made ready ahead (Neighbourhood): DDS
+// discovery then has at least two steps to match a new zone's endpoints
+// before the drone publishes or listens there.
+constexpr int kLookAheadMoves = 3;
 
 }  // namespace
 
@@ -108,7 +113,7 @@ void AgentNode::Gather(const std::atomic<bool>& stop) {
 
 bool AgentNode::StepOnce(const Tick& tick, const Observation& obs, const std::atomic<bool>& stop) {
   if (!hood_set_) {  // the first step: nothing was published before it
-    hood_ = zones_.NeighbourhoodOf(obs.position);
+    hood_ = zones_.NeighbourhoodAhead(obs.position, kLookAheadMoves);
     transport_->SetNeighbourhood(hood_);
     hood_set_ = true;
   }
@@ -116,9 +121,9 @@ bool AgentNode::StepOnce(const Tick& tick, const Observation& obs, const std::at
   Gather(stop);
   if (stop.load()) return false;
   const Inbox& inbox = gatherer_.Finish();
-  const std::int32_t zone = zones_.ZoneOf(obs.position);
-  if (zone != hood_.own_zone) {
-    hood_ = zones_.NeighbourhoodOf(obs.position);
+  Neighbourhood hood = zones_.NeighbourhoodAhead(obs.position, kLookAheadMoves);
+  if (!(hood == hood_)) {
+    hood_ = std::move(hood);
     transport_->SetNeighbourhood(hood_);
   }
   StepOutput out = agent_.Act(obs, inbox);

@@ -5,7 +5,9 @@
 #define HEXSWARM_CORE_TRANSPORT_H_
 
 #include <chrono>
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hexswarm/core/messages.h"
@@ -15,9 +17,25 @@ namespace hexswarm {
 // A short-range neighbourhood: the zone a drone publishes in and the zones it
 // listens to. Zones are a coarse filter; the exact radius is enforced by the
 // receiver.
+//
+// The *_ahead zones are those the drone may publish in or listen to within
+// the next few moves (near a zone border), beyond the current ones. Nothing
+// is published or taken there; a transport whose endpoints must be
+// discovered before they carry anything (DDS) sets them up now, so that the
+// first message after a zone change does not wait for a late match.
 struct Neighbourhood {
+  Neighbourhood() = default;
+  Neighbourhood(std::int32_t own, std::vector<std::int32_t> listen)
+      : own_zone(own), listen_zones(std::move(listen)) {}
+
   std::int32_t own_zone = 0;
   std::vector<std::int32_t> listen_zones;
+  std::vector<std::int32_t> publish_ahead;
+  std::vector<std::int32_t> listen_ahead;
+  friend bool operator==(const Neighbourhood& a, const Neighbourhood& b) {
+    return a.own_zone == b.own_zone && a.listen_zones == b.listen_zones &&
+           a.publish_ahead == b.publish_ahead && a.listen_ahead == b.listen_ahead;
+  }
 };
 
 // One drone's endpoint. Publish* send; Take* return what arrived since the

@@ -16,12 +16,19 @@ class ZoneMap {
   ZoneMap(const Grid& grid, double radius);
 
   std::int32_t ZoneOf(CellIndex c) const;
+  // The zone of `c` and the 8 around it.
   Neighbourhood NeighbourhoodOf(CellIndex c) const;
+  // The same, with the zones ahead: those of the cells within `moves` moves
+  // of `c` (obstacles ignored) and the zones around them, less the current
+  // ones; each list sorted.
+  Neighbourhood NeighbourhoodAhead(CellIndex c, int moves) const;
   int zones_x() const { return zones_x_; }
   int zones_y() const { return zones_y_; }
   double zone_size() const { return size_; }
 
  private:
+  void AddAround(std::int32_t zone, std::vector<std::int32_t>* out) const;
+
   const Grid* grid_;
   double size_;
   int zones_x_;

@@ -63,14 +63,33 @@ E* DdsSwarmTransport::Ensure(std::map<std::int32_t, Cached<E>>* cache, std::int3
 
 void DdsSwarmTransport::UseLocked(const Neighbourhood& hood) {
   ++use_clock_;
+  // Until this neighbourhood is complete, nothing is written or taken (a
+  // failure half-way leaves no pointer to an evicted endpoint, and the same
+  // neighbourhood is tried again on the next call).
+  hood_ = Neighbourhood{};
+  writer_ = nullptr;
+  listening_.clear();
   own_zone_ = hood.own_zone;
   listen_zones_ = SortedZones(hood.listen_zones);
-  // The endpoints in use now are marked with the new clock before any other
-  // is created, so that eviction never deletes one of them.
-  for (const auto zone : listen_zones_) {
-    if (auto it = readers_.find(zone); it != readers_.end()) it->second.used = use_clock_;
-  }
-  if (auto it = writers_.find(own_zone_); it != writers_.end()) it->second.used = use_clock_;
+  // The zones ahead: the caps keep what is in use now, then as many of these
+  // as fit (lowest ids first; only with a radius under 2 cells can there be
+  // more than fit, and a zone left out only loses the head start).
+  std::vector<std::int32_t> publish_ahead = SortedZones(hood.publish_ahead);
+  std::vector<std::int32_t> listen_ahead = SortedZones(hood.listen_ahead);
+  publish_ahead.resize(std::min(publish_ahead.size(), kMaxCachedWriters - 1));
+  listen_ahead.resize(
+      std::min(listen_ahead.size(), kMaxCachedReaders - std::min(kMaxCachedReaders, listen_zones_.size())));
+  // The endpoints in use or ahead now are marked with the new clock before
+  // any other is created, so that eviction never deletes one of them.
+  const auto mark = [this](auto* cache, const std::vector<std::int32_t>& zones) {
+    for (const auto zone : zones) {
+      if (auto it = cache->find(zone); it != cache->end()) it->second.used = use_clock_;
+    }
+  };
+  mark(&readers_, listen_zones_);
+  mark(&readers_, listen_ahead);
+  mark(&writers_, {own_zone_});
+  mark(&writers_, publish_ahead);
   writer_ = Ensure(&writers_, own_zone_, kMaxCachedWriters, channels_.make_delta_writer,
                    &writers_created_);
   listening_.clear();
@@ -78,10 +97,22 @@ void DdsSwarmTransport::UseLocked(const Neighbourhood& hood) {
     listening_.push_back(Ensure(&readers_, zone, kMaxCachedReaders, channels_.make_delta_reader,
                                 &readers_created_));
   }
+  // Ahead: created now (discovered and matched before they carry anything),
+  // neither written nor taken.
+  for (const auto zone : publish_ahead) {
+    Ensure(&writers_, zone, kMaxCachedWriters, channels_.make_delta_writer, &writers_created_);
+  }
+  for (const auto zone : listen_ahead) {
+    Ensure(&readers_, zone, kMaxCachedReaders, channels_.make_delta_reader, &readers_created_);
+  }
+  hood_ = hood;
 }
 
 void DdsSwarmTransport::PublishMapDelta(const MapDelta& delta) {
   std::lock_guard<std::mutex> lock(mu_);
+  if (writer_ == nullptr) {
+    throw TransportError(implementation_ + ": no map-delta writer (the last neighbourhood failed)");
+  }
   writer_->Write(delta);
 }
 
@@ -127,7 +158,7 @@ bool DdsSwarmTransport::WaitForMessages(std::chrono::nanoseconds timeout) {
 
 void DdsSwarmTransport::SetNeighbourhood(const Neighbourhood& hood) {
   std::lock_guard<std::mutex> lock(mu_);
-  if (hood.own_zone == own_zone_ && SortedZones(hood.listen_zones) == listen_zones_) return;
+  if (hood == hood_) return;
   UseLocked(hood);
 }
 

@@ -81,6 +81,7 @@ class DdsSwarmTransport final : public SwarmTransport {
   TopicWriter<MapDelta>* writer_ = nullptr;          // the own zone's
   std::vector<TopicReader<MapDelta>*> listening_;    // the listen zones'
   std::vector<std::int32_t> listen_zones_;           // sorted, unique
+  Neighbourhood hood_;                               // as last set
   std::int32_t own_zone_ = 0;
   std::uint64_t use_clock_ = 0;
   // arrivals count at the first Take after the last wait (what that wait
