@@ -1,13 +1,19 @@
-// drone_agent: one drone of a hexswarm run as its own DDS process. The
-// scenario flags are those of `ground_world run`, so that the agent rebuilds
-// the same grid and parameters; the world (`ground_world world` or
-// `ground_world launch`) tells it where it is each step.
+// drone_agent: one drone of a hexswarm run as its own DDS process (or a few,
+// `--id 0,1,2`: one thread and one set of participants each, as on a
+// companion computer that flies several). The scenario flags are those of
+// `ground_world run`, so that the agent rebuilds the same grid and
+// parameters; the world (`ground_world world` or `ground_world launch`) tells
+// it where it is each step.
+#include <algorithm>
 #include <atomic>
 #include <csignal>
+#include <exception>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -32,38 +38,29 @@ void OnSignal(int signo) {
 struct AgentFlags {
   hexswarm::cli::ScenarioFlags scenario;
   std::string dds;
-  int id = -1;
+  std::vector<int> ids;  // one drone per id, each in its own thread
   std::string mode = "lockstep";
   hexswarm::RunNaming naming;
   bool verbose = false;
   bool rejoin = false;
 };
 
-int RunAgent(const AgentFlags& flags) {
-  const hexswarm::Scenario scenario = hexswarm::cli::LoadFromFlags(flags.scenario);
-  if (flags.id < 0 || flags.id >= scenario.drones) {
-    throw hexswarm::ConfigError("id", std::to_string(flags.id),
-                                "0 to " + std::to_string(scenario.drones - 1));
-  }
+// One drone: its own participants (Cyclone shares one domain instance per
+// process between them), node and result. Returns its exit code.
+int RunOne(const AgentFlags& flags, const hexswarm::Scenario& scenario, const hexswarm::Grid& grid,
+           const std::string& vendor, int id) {
   hexswarm::AgentNodeOptions options;
   options.mode = hexswarm::ParseRunMode(flags.mode);
   options.rejoin = flags.rejoin;
-  std::string vendor;
-  try {
-    vendor = hexswarm::ResolveVendor(flags.dds);
-  } catch (const hexswarm::TransportError& e) {
-    throw hexswarm::ConfigError("dds", "'" + flags.dds + "'", e.what());
-  }
-  const hexswarm::DdsEndpointConfig config = hexswarm::MakeRunConfig(flags.naming, flags.id);
-  const hexswarm::Grid grid(scenario.grid);
+  const hexswarm::DdsEndpointConfig config = hexswarm::MakeRunConfig(flags.naming, id);
   auto transport = hexswarm::CreateSwarmTransport(vendor, config);
   auto link = hexswarm::CreateAgentWorldLink(vendor, config);
-  hexswarm::AgentNode node(grid, scenario.agent, flags.id, scenario.drones, scenario.seed,
+  hexswarm::AgentNode node(grid, scenario.agent, id, scenario.drones, scenario.seed,
                            transport.get(), link.get(), options, &std::cerr);
   const hexswarm::AgentNodeResult r = node.Run(g_stop);
   if (flags.verbose || r.dropped() > 0 || r.gather_timeouts > 0) {
     std::ostringstream line;  // one write: agents share the launcher's stderr
-    line << "drone_agent " << flags.id << " (" << vendor << "): " << r.steps
+    line << "drone_agent " << id << " (" << vendor << "): " << r.steps
               << " steps, dropped " << r.dropped() << " (bad_cell " << r.drops.bad_cell
               << ", bad_sender " << r.drops.bad_sender << ", stale " << r.drops.stale
               << ", oversize " << r.drops.oversize << ", bad_step " << r.bad_step
@@ -78,6 +75,49 @@ int RunAgent(const AgentFlags& flags) {
   return 128 + g_signal.load();
 }
 
+int RunAgent(const AgentFlags& flags) {
+  const hexswarm::Scenario scenario = hexswarm::cli::LoadFromFlags(flags.scenario);
+  for (std::size_t i = 0; i < flags.ids.size(); ++i) {
+    const int id = flags.ids[i];
+    if (id < 0 || id >= scenario.drones) {
+      throw hexswarm::ConfigError("id", std::to_string(id),
+                                  "0 to " + std::to_string(scenario.drones - 1));
+    }
+    if (std::find(flags.ids.begin(), flags.ids.begin() + static_cast<long>(i), id) !=
+        flags.ids.begin() + static_cast<long>(i)) {
+      throw hexswarm::ConfigError("id", std::to_string(id), "each drone once");
+    }
+  }
+  std::string vendor;
+  try {
+    vendor = hexswarm::ResolveVendor(flags.dds);
+  } catch (const hexswarm::TransportError& e) {
+    throw hexswarm::ConfigError("dds", "'" + flags.dds + "'", e.what());
+  }
+  const hexswarm::Grid grid(scenario.grid);
+  if (flags.ids.size() == 1) return RunOne(flags, scenario, grid, vendor, flags.ids[0]);
+  // Several drones: the first error stops the others and is rethrown (and
+  // reported) once all have ended; otherwise the worst exit code wins.
+  std::vector<int> codes(flags.ids.size(), 0);
+  std::vector<std::exception_ptr> errors(flags.ids.size());
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < flags.ids.size(); ++i) {
+    threads.emplace_back([&, i] {
+      try {
+        codes[i] = RunOne(flags, scenario, grid, vendor, flags.ids[i]);
+      } catch (...) {
+        errors[i] = std::current_exception();
+        g_stop.store(true);
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  return *std::max_element(codes.begin(), codes.end());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -85,7 +125,9 @@ int main(int argc, char** argv) {
   AgentFlags flags;
   flags.naming.qos_dir = hexswarm::DefaultQosDir();
   app.add_option("--dds", flags.dds, "fastdds or cyclonedds (default: $HEXSWARM_DDS)");
-  app.add_option("--id", flags.id, "this drone's id, 0 to drones - 1")->required();
+  app.add_option("--id", flags.ids, "this drone's id, 0 to drones - 1 (several: one thread each)")
+      ->required()
+      ->delimiter(',');
   app.add_option("--mode", flags.mode, "lockstep or realtime");
   app.add_option("--domain-base", flags.naming.domain_base,
                  "domain ids base, base+1, base+2 (default: those of hexswarm_qos.yaml)");

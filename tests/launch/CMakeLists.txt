@@ -20,7 +20,7 @@ if(HEXSWARM_WITH_FASTDDS AND HEXSWARM_WITH_CYCLONEDDS)
     hexswarm::sim hexswarm::config hexswarm_launch_test_support nlohmann_json::nlohmann_json
     GTest::gtest_main hexswarm::warnings)
   add_dependencies(launch_test ground_world drone_agent)
-  foreach(_case fastdds cyclonedds mixed)
+  foreach(_case fastdds cyclonedds mixed cyclonedds_grouped mixed_grouped)
     add_test(NAME launch_${_case} COMMAND launch_test
       --gtest_filter=Fleets/LaunchEqualsInProcess.SameMetricsAndHash/${_case})
     set_tests_properties(launch_${_case} PROPERTIES LABELS dds TIMEOUT 180)

@@ -24,6 +24,8 @@ struct Case {
   const char* name;
   const char* dds;
   std::vector<std::string> scenario;  // ground_world run flags
+  std::vector<std::string> launch = {};  // launcher-only flags
+  int processes = 0;                      // > 0: agent processes expected (--bench)
 };
 
 std::string InProcessJson(const std::vector<std::string>& flags) {
@@ -43,6 +45,7 @@ std::vector<std::string> LaunchArgs(const Case& c, const Naming& n) {
                              "--domain-base", std::to_string(n.domain_base),
                              "--run-name", n.run_name, "--timeout", "100"};
   a.insert(a.end(), c.scenario.begin(), c.scenario.end());
+  a.insert(a.end(), c.launch.begin(), c.launch.end());
   return a;
 }
 
@@ -58,6 +61,10 @@ TEST_P(LaunchEqualsInProcess, SameMetricsAndHash) {
   const auto got = nlohmann::json::parse(f.out);
   EXPECT_EQ(got["trajectory_hash"], expected["trajectory_hash"]);
   EXPECT_EQ(got, expected) << "diff: " << nlohmann::json::diff(expected, got).dump();
+  if (c.processes > 0) {
+    EXPECT_NE(f.err.find("(" + std::to_string(c.processes) + " processes, "), std::string::npos)
+        << f.err;
+  }
   EXPECT_TRUE(NoneRemain(naming.run_name, std::chrono::seconds(5)))
       << "orphan processes of " << naming.run_name;
 }
@@ -73,7 +80,20 @@ INSTANTIATE_TEST_SUITE_P(
               "40", "--seed", "5"}},
         Case{"mixed", "mixed",
              {"--width", "16", "--height", "16", "--drones", "8", "--radius", "3", "--mtbf",
-              "40", "--seed", "7"}}),
+              "40", "--seed", "7"}},
+        // Several drones per process (threads, one set of participants
+        // each): 3 + 3 + 2 on Cyclone; in the mixed fleet 2 per process of
+        // one vendor (0,2 | 1,3 | 4,6 | 5,7).
+        Case{"cyclonedds_grouped", "cyclonedds",
+             {"--width", "16", "--height", "16", "--drones", "8", "--radius", "3", "--mtbf",
+              "40", "--seed", "9"},
+             {"--agents-per-process", "3", "--bench"},
+             3},
+        Case{"mixed_grouped", "mixed",
+             {"--width", "16", "--height", "16", "--drones", "8", "--radius", "3", "--seed",
+              "11"},
+             {"--agents-per-process", "2", "--bench"},
+             4}),
     [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
 
 // Ctrl-C in the middle of a run: the launcher stops, tears every agent down
@@ -99,6 +119,18 @@ TEST(LaunchTeardown, SigintMidRunLeavesNoOrphans) {
   EXPECT_EQ(f.exit_code, 128 + SIGINT) << f.err;
   EXPECT_TRUE(NoneRemain(naming.run_name, std::chrono::seconds(5)))
       << "orphan processes of " << naming.run_name;
+}
+
+// Fewer than one drone per process is refused before anything starts, naming
+// the flag.
+TEST(LaunchTeardown, AgentsPerProcessBelowOneIsAConfigError) {
+  const Naming naming = NamingFor("perproc");
+  const Case c{"perproc", "cyclonedds", {"--width", "16", "--height", "16", "--drones", "2"},
+               {"--agents-per-process", "0"}};
+  const Finished f = Collect(Spawn(LaunchArgs(c, naming)), std::chrono::seconds(30));
+  EXPECT_EQ(f.exit_code, 2) << f.err;
+  EXPECT_NE(f.err.find("agents-per-process"), std::string::npos) << f.err;
+  EXPECT_TRUE(NoneRemain(naming.run_name, std::chrono::seconds(5)));
 }
 
 // A vendor that is not a vendor is refused before anything starts.

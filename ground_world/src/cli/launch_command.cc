@@ -5,6 +5,7 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ struct LaunchOptions {
   ScenarioFlags scenario;
   DdsRunFlags dds;
   int agents = 0;
+  int per_process = 1;
   std::string agent_bin;
 };
 
@@ -36,9 +38,10 @@ std::string AgentVendor(const std::string& fleet, int id) {
 }
 
 std::vector<std::string> AgentArgs(const LaunchOptions& o, const std::string& bin,
-                                   const std::string& vendor, int id, const RunNaming& naming) {
+                                   const std::string& vendor, const std::string& ids,
+                                   const RunNaming& naming) {
   std::vector<std::string> a{bin,          "--dds",         vendor,
-                             "--id",       std::to_string(id), "--mode",
+                             "--id",       ids, "--mode",
                              o.dds.mode,   "--domain-base", std::to_string(naming.domain_base),
                              "--run-name", naming.run_name, "--qos-dir",
                              naming.qos_dir};
@@ -57,7 +60,30 @@ std::vector<std::string> AgentArgs(const LaunchOptions& o, const std::string& bi
   return a;
 }
 
+// The agent processes: (vendor, "id,id,...") with up to `per_process` drones
+// of one vendor each, in id order.
+std::vector<std::pair<std::string, std::string>> AgentGroups(const std::string& fleet,
+                                                             int drones, int per_process) {
+  std::vector<std::pair<std::string, std::string>> groups;
+  std::map<std::string, std::pair<std::size_t, int>> open;  // vendor -> (group, size)
+  for (int id = 0; id < drones; ++id) {
+    const std::string vendor = AgentVendor(fleet, id);
+    auto it = open.find(vendor);
+    if (it == open.end() || it->second.second >= per_process) {
+      groups.emplace_back(vendor, std::to_string(id));
+      open[vendor] = {groups.size() - 1, 1};
+    } else {
+      groups[it->second.first].second += "," + std::to_string(id);
+      ++it->second.second;
+    }
+  }
+  return groups;
+}
+
 int Launch(LaunchOptions options) {
+  if (options.per_process < 1) {
+    throw ConfigError("agents-per-process", std::to_string(options.per_process), "at least 1");
+  }
   if (options.agents > 0) {
     const auto it = options.scenario.values.find("drones");
     if (it != options.scenario.values.end() && it->second != std::to_string(options.agents)) {
@@ -86,8 +112,8 @@ int Launch(LaunchOptions options) {
   auto link = CreateWorldAgentLink(world_vendor, MakeRunConfig(naming, -1));
   WorldNode world(scenario, link.get(), world_options);
   AgentProcesses agents;  // torn down on every way out of this scope
-  for (int id = 0; id < scenario.drones; ++id) {
-    agents.Start(AgentArgs(options, bin, AgentVendor(fleet, id), id, naming));
+  for (const auto& [vendor, ids] : AgentGroups(fleet, scenario.drones, options.per_process)) {
+    agents.Start(AgentArgs(options, bin, vendor, ids, naming));
   }
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::seconds(options.dds.timeout_s);
@@ -122,9 +148,9 @@ int Launch(LaunchOptions options) {
       max_kb = std::max(max_kb, kb);
       sum_kb += kb;
     }
-    std::cerr << "bench: agent VmRSS kB mean " << sum_kb / static_cast<long>(rss.size())
-              << " max " << max_kb << " (" << rss.size() << " agents); world VmRSS kB "
-              << ResidentKb(getpid()) << "\n";
+    std::cerr << "bench: agent process VmRSS kB mean " << sum_kb / static_cast<long>(rss.size())
+              << " max " << max_kb << " (" << rss.size() << " processes, " << scenario.drones
+              << " drones); world VmRSS kB " << ResidentKb(getpid()) << "\n";
   }
   if (signalled > 0) {
     std::cerr << "ground_world: " << signalled << " agents had to be signalled at the end\n";
@@ -141,6 +167,8 @@ Command MakeLaunchCommand(CLI::App* parent) {
   AddScenarioFlags(cmd, &options->scenario);
   AddDdsRunFlags(cmd, &options->dds, true);
   cmd->add_option("--agents", options->agents, "number of agent processes (= --drones)");
+  cmd->add_option("--agents-per-process", options->per_process,
+                  "drones per drone_agent process, one thread each (default 1)");
   cmd->add_option("--agent-bin", options->agent_bin,
                   "the drone_agent binary (default: $HEXSWARM_DRONE_AGENT, or beside ground_world)");
   return {cmd, [options] { return Launch(*options); }};

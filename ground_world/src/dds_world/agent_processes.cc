@@ -58,6 +58,9 @@ void AgentProcesses::Start(const std::vector<std::string>& argv) {
     sigset_t none;
     sigemptyset(&none);
     sigprocmask(SIG_SETMASK, &none, nullptr);
+    // The launcher's stdout carries its summary or JSON alone: whatever an
+    // agent or its DDS vendor prints (Fast DDS logs to stdout) goes to stderr.
+    dup2(STDERR_FILENO, STDOUT_FILENO);
     execv(args[0], args.data());
     _exit(127);
   }

@@ -1,5 +1,7 @@
 #include "transport/fastdds/fastdds_participant.h"
 
+#include <mutex>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
@@ -15,7 +17,12 @@ FastDdsParticipant::FastDdsParticipant(std::int32_t domain, const std::string& p
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos;
   // Fast DDS keeps loaded profiles process-wide and refuses to load a profile
-  // name twice, so the file is only loaded while the profile is unknown.
+  // name twice, so the file is only loaded while the profile is unknown. The
+  // check and the load are one step under a lock as process-wide as the
+  // factory itself: drones of one process (drone_agent --id a,b) create their
+  // participants from several threads at once.
+  static std::mutex profiles_mu;
+  std::lock_guard<std::mutex> lock(profiles_mu);
   if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     if (profiles_file.empty()) {
       ThrowFastDdsError("participant profile '" + profile + "'",
