@@ -1,5 +1,5 @@
 # Launcher tests: the world and drone_agent processes over DDS (label `dds`),
-# and the agent's message gathering (label `unit`).
+# and the agent node's start and message gathering (label `unit`).
 
 add_library(hexswarm_launch_test_support STATIC launch_support.cc)
 target_include_directories(hexswarm_launch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -10,6 +10,12 @@ target_link_libraries(inbox_gatherer_test PRIVATE
   hexswarm::agent_node GTest::gtest_main hexswarm::warnings)
 add_test(NAME inbox_gatherer_test COMMAND inbox_gatherer_test)
 set_tests_properties(inbox_gatherer_test PROPERTIES LABELS unit)
+
+add_executable(agent_node_test agent_node_test.cc)
+target_link_libraries(agent_node_test PRIVATE
+  hexswarm::agent_node GTest::gtest_main hexswarm::warnings)
+add_test(NAME agent_node_test COMMAND agent_node_test)
+set_tests_properties(agent_node_test PROPERTIES LABELS unit)
 
 if(HEXSWARM_WITH_FASTDDS AND HEXSWARM_WITH_CYCLONEDDS)
   add_executable(launch_test launch_test.cc)

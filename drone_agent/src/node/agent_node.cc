@@ -23,6 +23,9 @@ constexpr std::chrono::microseconds kMaxPoll{1000};
 // discovery then has at least two steps to match a new zone's endpoints
 // before the drone publishes or listens there.
 constexpr int kLookAheadMoves = 3;
+// How long a starting drone waits for its first observation before it says
+// it is ready (a world that does not send it early only costs this once).
+constexpr milliseconds kPrepareTimeout{2000};
 
 }  // namespace
 
@@ -47,8 +50,30 @@ void AgentNode::Beat(Step step, AgentState state, bool force) {
   link_->PublishHeartbeat(Heartbeat{id_, step, state});
 }
 
+// The world publishes the observations of its first step before it waits for
+// the agents: the drone learns where it starts and creates that
+// neighbourhood's map-delta endpoints before it says it is ready, so that
+// they are discovered before the first delta goes through them.
+std::optional<Observation> AgentNode::Prepare(const std::atomic<bool>& stop) {
+  const auto until = Clock::now() + kPrepareTimeout;
+  std::optional<Observation> first;
+  while (!first && !stop.load() && Clock::now() < until) {
+    for (Observation& o : link_->TakeObservations()) {
+      if (!first || o.step < first->step) first = o;
+    }
+    if (!first) std::this_thread::sleep_for(milliseconds(5));
+  }
+  if (!first) return std::nullopt;
+  hood_ = zones_.NeighbourhoodAhead(first->position, kLookAheadMoves);
+  transport_->SetNeighbourhood(hood_);
+  hood_set_ = true;
+  return first;
+}
+
 AgentNodeResult AgentNode::Run(const std::atomic<bool>& stop) {
   Step next = 0;
+  std::optional<Observation> early;
+  if (!options_.rejoin) early = Prepare(stop);
   auto deadline = Clock::now() + options_.start_timeout;
   Beat(0, AgentState::kReady, true);
   while (!stop.load()) {
@@ -74,6 +99,8 @@ AgentNodeResult AgentNode::Run(const std::atomic<bool>& stop) {
       return result_;
     }
     std::optional<Observation> obs;
+    if (early && early->step == tick->step) obs = early;
+    early.reset();
     while (!obs && !stop.load() && Clock::now() < deadline + options_.tick_timeout) {
       obs = link_->WaitForObservation(tick->step, kSlice);
     }

@@ -153,13 +153,22 @@ void WorldNode::EndRun() {
 
 RunMetrics WorldNode::Run(const std::function<bool()>& should_stop,
                           const std::function<void()>& before_end) {
-  WaitForAgents(should_stop);
   const int n = run_->num_drones();
+  const auto observe = [&] {
+    const std::vector<char>& up = links_->Advance();
+    for (DroneId d = 0; d < n; ++d) link_->PublishObservation(run_->Observe(d, up[d] != 0));
+  };
+  // The first step's observations go out before the agents are awaited: a
+  // drone learns where it starts and sets up its endpoints before it says it
+  // is ready (AgentNode::Prepare).
+  bool observed = !run_->Finished() && run_->step() < max_steps_;
+  if (observed) observe();
+  WaitForAgents(should_stop);
   const auto start = Clock::now();
   while (!run_->Finished() && run_->step() < max_steps_) {
     const Step step = run_->step();
-    const std::vector<char>& up = links_->Advance();
-    for (DroneId d = 0; d < n; ++d) link_->PublishObservation(run_->Observe(d, up[d] != 0));
+    if (!observed) observe();
+    observed = false;
     const auto tick_at = Clock::now();
     link_->PublishTick(Tick{options_.run_id, step, sent_});
     CollectMoves(step, should_stop);

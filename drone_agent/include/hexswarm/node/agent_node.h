@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdint>
 #include <iosfwd>
+#include <optional>
 
 #include "hexswarm/core/drone_agent.h"
 #include "hexswarm/core/grid.h"
@@ -57,6 +58,7 @@ class AgentNode {
   AgentNodeResult Run(const std::atomic<bool>& stop);
 
  private:
+  std::optional<Observation> Prepare(const std::atomic<bool>& stop);
   bool StepOnce(const Tick& tick, const Observation& obs, const std::atomic<bool>& stop);
   void Gather(const std::atomic<bool>& stop);
   void Beat(Step step, AgentState state, bool force);

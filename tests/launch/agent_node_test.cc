@@ -1,0 +1,150 @@
+// AgentNode's start, over fakes (no DDS, no world): a drone that finds its
+// first observation before any tick sets up that neighbourhood (with the
+// zones ahead) before it says it is ready; a rejoining drone does not wait.
+#include <atomic>
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "hexswarm/core/agent_params.h"
+#include "hexswarm/core/grid.h"
+#include "hexswarm/core/zones.h"
+#include "hexswarm/node/agent_node.h"
+
+namespace hexswarm {
+namespace {
+
+using std::chrono::milliseconds;
+
+// What happened, in order: "hood <own zone>" and "beat <state>".
+using Events = std::vector<std::string>;
+
+class RecordingTransport final : public SwarmTransport {
+ public:
+  explicit RecordingTransport(Events* events) : events_(events) {}
+  void PublishMapDelta(const MapDelta&) override {}
+  void PublishIntent(const Intent&) override {}
+  std::vector<MapDelta> TakeMapDeltas() override { return {}; }
+  std::vector<Intent> TakeIntents() override { return {}; }
+  void SetNeighbourhood(const Neighbourhood& hood) override {
+    last = hood;
+    events_->push_back("hood " + std::to_string(hood.own_zone));
+  }
+  std::string Implementation() const override { return "recording"; }
+  Neighbourhood last;
+
+ private:
+  Events* events_;
+};
+
+// Holds one observation of step 0 from the start; after the first
+// heartbeat, every tick asked for is the end of the run.
+class FakeLink final : public AgentWorldLink {
+ public:
+  FakeLink(Events* events, std::optional<Observation> first)
+      : events_(events), pending_(std::move(first)) {}
+  std::optional<Tick> WaitForTick(Step, milliseconds) override {
+    if (!beaten_) return std::nullopt;
+    return Tick{1, kRunOverStep, {}};
+  }
+  std::optional<Observation> WaitForObservation(Step step, milliseconds) override {
+    if (pending_ && pending_->step == step) return std::exchange(pending_, std::nullopt);
+    return std::nullopt;
+  }
+  std::vector<Observation> TakeObservations() override {
+    std::vector<Observation> out;
+    if (pending_) out.push_back(*std::exchange(pending_, std::nullopt));
+    return out;
+  }
+  void PublishMove(const MoveReport&) override {}
+  void PublishHeartbeat(const Heartbeat& h) override {
+    beaten_ = true;
+    events_->push_back("beat " + std::to_string(static_cast<int>(h.state)));
+  }
+  std::string Implementation() const override { return "fake"; }
+
+ private:
+  Events* events_;
+  std::optional<Observation> pending_;
+  bool beaten_ = false;
+};
+
+class AgentNodeStart : public ::testing::Test {
+ protected:
+  static GridSpec Spec() {
+    GridSpec s;
+    s.kind = GridKind::kSquare;
+    s.width = 30;
+    s.height = 30;
+    s.subarea = 3;
+    return s;
+  }
+  AgentNodeResult RunWith(std::optional<Observation> first, bool rejoin) {
+    AgentParams params;
+    params.radius = 4;  // zones of side 5: 6 x 6 of them
+    AgentNodeOptions options;
+    options.rejoin = rejoin;
+    FakeLink link(&events_, std::move(first));
+    AgentNode node(grid_, params, 0, 2, 1, &transport_, &link, options, nullptr);
+    const std::atomic<bool> stop{false};
+    return node.Run(stop);
+  }
+  // A cell two moves from the border of its zone.
+  CellIndex NearBorder() const {
+    const ZoneMap zones(grid_, 4);
+    for (CellIndex c = 0; c < grid_.num_cells(); ++c) {
+      const Neighbourhood h = zones.NeighbourhoodAhead(c, 3);
+      if (!h.publish_ahead.empty() && zones.NeighbourhoodAhead(c, 1).publish_ahead.empty()) {
+        return c;
+      }
+    }
+    return kNoCell;
+  }
+
+  const Grid grid_{Spec()};
+  Events events_;
+  RecordingTransport transport_{&events_};
+};
+
+TEST_F(AgentNodeStart, FirstObservationSetsTheNeighbourhoodBeforeReady) {
+  const CellIndex start = NearBorder();
+  ASSERT_NE(start, kNoCell);
+  Observation obs;
+  obs.drone = 0;
+  obs.step = 0;
+  obs.position = start;
+  const AgentNodeResult r = RunWith(obs, false);
+  EXPECT_EQ(r.end, AgentNodeResult::End::kRunOver);
+  const ZoneMap zones(grid_, 4);
+  const Neighbourhood expected = zones.NeighbourhoodAhead(start, 3);
+  ASSERT_GE(events_.size(), 2u);
+  EXPECT_EQ(events_[0], "hood " + std::to_string(expected.own_zone));
+  EXPECT_EQ(events_[1], "beat " + std::to_string(static_cast<int>(AgentState::kReady)));
+  EXPECT_TRUE(transport_.last == expected);  // the zones ahead included
+  EXPECT_FALSE(transport_.last.publish_ahead.empty());
+}
+
+TEST_F(AgentNodeStart, ARejoiningDroneSaysReadyWithoutWaiting) {
+  Observation obs;
+  obs.drone = 0;
+  obs.step = 0;
+  obs.position = NearBorder();
+  const auto begin = std::chrono::steady_clock::now();
+  RunWith(obs, true);
+  EXPECT_LT(std::chrono::steady_clock::now() - begin, milliseconds(1500));
+  ASSERT_FALSE(events_.empty());
+  EXPECT_EQ(events_[0], "beat " + std::to_string(static_cast<int>(AgentState::kReady)));
+}
+
+TEST_F(AgentNodeStart, NoEarlyObservationStillStarts) {
+  const AgentNodeResult r = RunWith(std::nullopt, false);  // waits out the bounded prepare
+  EXPECT_EQ(r.end, AgentNodeResult::End::kRunOver);
+  ASSERT_FALSE(events_.empty());
+  EXPECT_EQ(events_[0], "beat " + std::to_string(static_cast<int>(AgentState::kReady)));
+}
+
+}  // namespace
+}  // namespace hexswarm
