@@ -112,9 +112,21 @@ int RunAgent(const AgentFlags& flags) {
     });
   }
   for (auto& t : threads) t.join();
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
+  // The first drone's error is reported by the caller; the others here.
+  std::exception_ptr first;
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    if (!errors[i]) continue;
+    if (!first) {
+      first = errors[i];
+      continue;
+    }
+    try {
+      std::rethrow_exception(errors[i]);
+    } catch (const std::exception& e) {
+      std::cerr << ("drone_agent " + std::to_string(flags.ids[i]) + ": " + e.what() + "\n");
+    }
   }
+  if (first) std::rethrow_exception(first);
   return *std::max_element(codes.begin(), codes.end());
 }
 

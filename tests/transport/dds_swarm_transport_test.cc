@@ -374,7 +374,12 @@ TEST_F(DdsSwarmTransportZones, EvictionNeverDeletesWhatTheNeighbourhoodUses) {
     EXPECT_EQ(kept(writers_, {hood.own_zone}, &writers, &now_writers), 1);
     EXPECT_EQ(kept(readers_, hood.listen_zones, &readers, &now_readers),
               static_cast<int>(hood.listen_zones.size()));
-    EXPECT_EQ(kept(writers_, hood.publish_ahead, &writers, &now_writers),
+    // The cap less the own zone's and the previous own zone's writer (which
+    // may itself be one of the zones ahead).
+    const int ahead_writers = kept(writers_, hood.publish_ahead, &writers, &now_writers);
+    EXPECT_GE(ahead_writers,
+              static_cast<int>(std::min(hood.publish_ahead.size(), kMaxCachedWriters - 2)));
+    EXPECT_LE(ahead_writers,
               static_cast<int>(std::min(hood.publish_ahead.size(), kMaxCachedWriters - 1)));
     EXPECT_EQ(kept(readers_, hood.listen_ahead, &readers, &now_readers),
               static_cast<int>(std::min(hood.listen_ahead.size(),
@@ -406,6 +411,22 @@ TEST_F(DdsSwarmTransportZones, EvictionNeverDeletesWhatTheNeighbourhoodUses) {
 
 // More listen zones than the cache holds: none of them is evicted to make
 // room for another (the cap gives way).
+// A zone change keeps the writer of the zone published in until then, even
+// when more zones are ahead than the writer cache holds (its last sample may
+// still be on its way to the readers gathering it).
+TEST_F(DdsSwarmTransportZones, TheWriterPublishedInUntilNowSurvivesAZoneChange) {
+  // A full writer cache: zone 50 and 7 zones ahead, all equally old after
+  // the change, 50 first in eviction order.
+  Make(Hood(50, {50}, {60, 61, 62, 63, 64, 65, 66}, {}));
+  transport_->PublishMapDelta(MapDelta{});
+  std::vector<std::int32_t> ahead;
+  for (std::int32_t z = 0; z < 20; ++z) ahead.push_back(z);  // all below 50, more than fit
+  transport_->SetNeighbourhood(Hood(51, {51}, ahead, {}));
+  EXPECT_EQ(Writer(50)->calls, 1);  // alive, and the one that was written
+  EXPECT_EQ(Writer(51)->calls, 0);
+  EXPECT_LE(Live(writers_), static_cast<int>(kMaxCachedWriters));
+}
+
 TEST_F(DdsSwarmTransportZones, InUseEndpointsAreKeptEvenBeyondTheCap) {
   const auto wide = [](std::int32_t first) {
     Neighbourhood h;

@@ -53,13 +53,14 @@ void AgentNode::Beat(Step step, AgentState state, bool force) {
 // The world publishes the observations of its first step before it waits for
 // the agents: the drone learns where it starts and creates that
 // neighbourhood's map-delta endpoints before it says it is ready, so that
-// they are discovered before the first delta goes through them.
+// their discovery has a head start on the first delta (the world waits for
+// heartbeats, not for matches: likely, not guaranteed).
 std::optional<Observation> AgentNode::Prepare(const std::atomic<bool>& stop) {
   const auto until = Clock::now() + kPrepareTimeout;
   std::optional<Observation> first;
   while (!first && !stop.load() && Clock::now() < until) {
-    for (Observation& o : link_->TakeObservations()) {
-      if (!first || o.step < first->step) first = o;
+    for (Observation& o : link_->TakeObservations()) {  // normally one, of step 0
+      if (!first || o.step > first->step) first = o;
     }
     if (!first) std::this_thread::sleep_for(milliseconds(5));
   }
@@ -99,7 +100,11 @@ AgentNodeResult AgentNode::Run(const std::atomic<bool>& stop) {
       return result_;
     }
     std::optional<Observation> obs;
-    if (early && early->step == tick->step) obs = early;
+    if (early && early->step == tick->step) {
+      obs = early;
+    } else if (early) {
+      hood_set_ = false;  // set from the observation this step really has
+    }
     early.reset();
     while (!obs && !stop.load() && Clock::now() < deadline + options_.tick_timeout) {
       obs = link_->WaitForObservation(tick->step, kSlice);

@@ -153,7 +153,7 @@ int Launch(LaunchOptions options) {
               << " drones); world VmRSS kB " << ResidentKb(getpid()) << "\n";
   }
   if (signalled > 0) {
-    std::cerr << "ground_world: " << signalled << " agents had to be signalled at the end\n";
+    std::cerr << "ground_world: " << signalled << " agent processes had to be signalled at the end\n";
   }
   return 0;
 }

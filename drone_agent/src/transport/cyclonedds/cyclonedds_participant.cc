@@ -1,6 +1,7 @@
 #include "transport/cyclonedds/cyclonedds_participant.h"
 
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 #include "hexswarm/core/errors.h"
@@ -8,6 +9,16 @@
 
 namespace hexswarm::cyclonedds {
 namespace {
+
+// Domain creation with the first participant, and domain deletion with the
+// last, are one step each under a lock as process-wide as Cyclone's domains:
+// the drones of one process (drone_agent --id a,b) create and delete
+// participants from several threads, and a participant created in a domain
+// being deleted would get an implicit one without our config.
+std::mutex& DomainMutex() {
+  static std::mutex mu;
+  return mu;
+}
 
 std::string ReadConfig(const std::string& path) {
   if (path.empty()) {
@@ -27,6 +38,7 @@ CycloneDdsParticipant::CycloneDdsParticipant(std::int32_t domain,
                                              const std::string& config_file) {
   const std::string config = ReadConfig(config_file);
   const auto id = static_cast<dds_domainid_t>(domain);
+  std::lock_guard<std::mutex> lock(DomainMutex());
   const dds_entity_t created = dds_create_domain(id, config.c_str());
   if (created < 0 && created != DDS_RETCODE_PRECONDITION_NOT_MET) {  // not "already exists"
     ThrowCycloneDdsError("create_domain " + std::to_string(domain) + " from '" + config_file + "'",
@@ -37,6 +49,7 @@ CycloneDdsParticipant::CycloneDdsParticipant(std::int32_t domain,
 }
 
 CycloneDdsParticipant::~CycloneDdsParticipant() {
+  std::lock_guard<std::mutex> lock(DomainMutex());
   const dds_entity_t domain = dds_get_parent(participant_);
   dds_delete(participant_);  // and everything in it
   if (domain > 0 && dds_get_children(domain, nullptr, 0) == 0) dds_delete(domain);

@@ -69,14 +69,18 @@ void DdsSwarmTransport::UseLocked(const Neighbourhood& hood) {
   hood_ = Neighbourhood{};
   writer_ = nullptr;
   listening_.clear();
+  // The zone published in until now keeps its writer through this change:
+  // its last sample may still be on its way to readers gathering it.
+  const std::int32_t previous_own = own_zone_;
   own_zone_ = hood.own_zone;
   listen_zones_ = SortedZones(hood.listen_zones);
-  // The zones ahead: the caps keep what is in use now, then as many of these
-  // as fit (lowest ids first; only with a radius under 2 cells can there be
-  // more than fit, and a zone left out only loses the head start).
+  // The zones ahead: the caps keep what is in use now (and the writer of the
+  // zone published in until now), then as many of these as fit (lowest ids
+  // first; only with a radius under 2 cells can there be more than fit, and
+  // a zone left out only loses its head start).
   std::vector<std::int32_t> publish_ahead = SortedZones(hood.publish_ahead);
   std::vector<std::int32_t> listen_ahead = SortedZones(hood.listen_ahead);
-  publish_ahead.resize(std::min(publish_ahead.size(), kMaxCachedWriters - 1));
+  publish_ahead.resize(std::min(publish_ahead.size(), kMaxCachedWriters - 2));
   listen_ahead.resize(
       std::min(listen_ahead.size(), kMaxCachedReaders - std::min(kMaxCachedReaders, listen_zones_.size())));
   // The endpoints in use or ahead now are marked with the new clock before
@@ -88,7 +92,7 @@ void DdsSwarmTransport::UseLocked(const Neighbourhood& hood) {
   };
   mark(&readers_, listen_zones_);
   mark(&readers_, listen_ahead);
-  mark(&writers_, {own_zone_});
+  mark(&writers_, {own_zone_, previous_own});
   mark(&writers_, publish_ahead);
   writer_ = Ensure(&writers_, own_zone_, kMaxCachedWriters, channels_.make_delta_writer,
                    &writers_created_);
