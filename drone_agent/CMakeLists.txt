@@ -20,6 +20,8 @@ target_include_directories(hexswarm_core PUBLIC
 target_link_libraries(hexswarm_core
   PUBLIC Eigen3::Eigen
   PRIVATE hexswarm::warnings)
+# Also linked into the vendor adapter modules (shared objects).
+set_target_properties(hexswarm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(hexswarm_transport_inprocess
   src/transport/in_process_transport.cc

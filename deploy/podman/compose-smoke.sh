@@ -30,7 +30,9 @@ trap cleanup EXIT
 
 ctx="$work/image"
 mkdir -p "$ctx/bin" "$ctx/qos"
-cp "$build/ground_world/ground_world" "$build/drone_agent/drone_agent" "$ctx/bin/"
+# The vendor adapter modules go beside the binaries (the factory looks there).
+cp "$build/ground_world/ground_world" "$build/drone_agent/drone_agent" \
+  "$build"/lib/hexswarm/libhexswarm_*.so "$ctx/bin/"
 cp "$HERE/../container_qos/"*.xml "$HERE/../../qos_profiles/hexswarm_qos.yaml" "$ctx/qos/"
 printf '%s\n' 'FROM localhost/hexswarm-scratch:1' 'COPY bin/ /usr/local/bin/' \
   'COPY qos/ /usr/local/share/hexswarm/qos_container/' > "$ctx/Containerfile"

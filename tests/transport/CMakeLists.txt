@@ -18,6 +18,18 @@ endfunction()
 
 hexswarm_transport_test(qos_loader_test unit hexswarm::qos)
 hexswarm_transport_test(transport_factory_test unit hexswarm::transport_dds)
+if(HEXSWARM_WITH_FASTDDS AND HEXSWARM_WITH_CYCLONEDDS)
+  # One process per test: what a process mapped stays mapped.
+  add_executable(vendor_module_test vendor_module_test.cc)
+  target_link_libraries(vendor_module_test PRIVATE hexswarm::transport_dds
+    GTest::gtest_main hexswarm::warnings)
+  foreach(_case NothingIsMappedBeforeAVendorIsUsed CycloneDdsMapsOnlyCyclone
+                FastDdsMapsOnlyFastDds AnUnusableModuleInTheAdapterDirIsSkipped)
+    add_test(NAME vendor_module_${_case} COMMAND vendor_module_test
+      --gtest_filter=VendorModule.${_case})
+    set_tests_properties(vendor_module_${_case} PROPERTIES LABELS unit TIMEOUT 60)
+  endforeach()
+endif()
 hexswarm_transport_test(in_process_world_link_test unit hexswarm::world_link_inprocess)
 # The vendor-free DDS layer over fake channels.
 hexswarm_transport_test(dds_swarm_transport_test unit hexswarm_transport_dds_common)

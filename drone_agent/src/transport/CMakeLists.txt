@@ -29,6 +29,12 @@ target_link_libraries(hexswarm_transport_dds_common
   PUBLIC hexswarm::core hexswarm::qos
   PRIVATE hexswarm::warnings)
 
+# Where the vendor adapter modules (libhexswarm_<vendor>.so) are built; the
+# factory also looks beside the executable and in ../lib/hexswarm from it.
+set(HEXSWARM_ADAPTER_DIR ${CMAKE_BINARY_DIR}/lib/hexswarm)
+set_target_properties(hexswarm_transport_dds_common hexswarm_qos
+  PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 if(HEXSWARM_WITH_FASTDDS)
   add_subdirectory(fastdds)
 endif()
@@ -45,8 +51,16 @@ add_library(hexswarm_transport_dds transport_factory.cc)
 add_library(hexswarm::transport_dds ALIAS hexswarm_transport_dds)
 target_include_directories(hexswarm_transport_dds
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${HEXSWARM_AGENT_SRC_DIR})
+target_compile_definitions(hexswarm_transport_dds
+  PRIVATE HEXSWARM_ADAPTER_BUILD_DIR="${HEXSWARM_ADAPTER_DIR}")
 target_link_libraries(hexswarm_transport_dds
   PUBLIC hexswarm::core hexswarm::qos
-  PRIVATE hexswarm::warnings
-    $<$<BOOL:${HEXSWARM_WITH_FASTDDS}>:hexswarm::transport_fastdds>
-    $<$<BOOL:${HEXSWARM_WITH_CYCLONEDDS}>:hexswarm::transport_cyclonedds>)
+  PRIVATE hexswarm::warnings ${CMAKE_DL_LIBS})
+# No vendor is linked: the named one is loaded at run time. Whatever links the
+# factory gets the modules built.
+if(HEXSWARM_WITH_FASTDDS)
+  add_dependencies(hexswarm_transport_dds hexswarm_module_fastdds)
+endif()
+if(HEXSWARM_WITH_CYCLONEDDS)
+  add_dependencies(hexswarm_transport_dds hexswarm_module_cyclonedds)
+endif()

@@ -1,16 +1,13 @@
 #include "hexswarm/transport/transport_factory.h"
 
+#include <dlfcn.h>
+#include <unistd.h>
+
 #include <cstdlib>
 
 #include "hexswarm/core/errors.h"
 #include "hexswarm/transport/dds_config.h"
-
-#ifdef HEXSWARM_WITH_FASTDDS
-#include "transport/fastdds/fastdds_factory.h"
-#endif
-#ifdef HEXSWARM_WITH_CYCLONEDDS
-#include "transport/cyclonedds/cyclonedds_factory.h"
-#endif
+#include "hexswarm/transport/vendor_adapter.h"
 
 namespace hexswarm {
 namespace {
@@ -27,6 +24,63 @@ std::string Listed() {
 [[noreturn]] void NotAvailable(const std::string& vendor) {
   throw TransportError("DDS vendor '" + vendor + "' is not available; this build has: " +
                        Listed() + " (known vendors: fastdds, cyclonedds)");
+}
+
+std::string ExecutableDir() {
+  char path[4096];
+  const ssize_t n = readlink("/proc/self/exe", path, sizeof path - 1);
+  if (n <= 0) return ".";
+  std::string exe(path, static_cast<std::size_t>(n));
+  const auto slash = exe.rfind('/');
+  return slash == std::string::npos ? "." : exe.substr(0, slash);
+}
+
+// The adapter module of a built vendor: libhexswarm_<vendor>.so from
+// $HEXSWARM_ADAPTER_DIR, beside the executable, in ../lib/hexswarm from it,
+// or in the build tree. Loaded once per process by the dynamic loader (dlopen
+// counts references) and never unloaded: objects it made may outlive any
+// caller. A vendor that was built but whose module cannot be loaded is an
+// error naming every place tried.
+const VendorAdapter& Adapter(const std::string& vendor) {
+  bool built = false;
+  for (const auto& v : AvailableVendors()) built = built || v == vendor;
+  if (!built) NotAvailable(vendor);
+  const std::string file = "libhexswarm_" + vendor + ".so";
+  std::vector<std::string> dirs;
+  if (const char* env = std::getenv(kAdapterDirEnvVar); env != nullptr && *env != '\0') {
+    dirs.emplace_back(env);
+  }
+  const std::string exe_dir = ExecutableDir();
+  dirs.push_back(exe_dir);
+  dirs.push_back(exe_dir + "/../lib/hexswarm");
+  dirs.emplace_back(HEXSWARM_ADAPTER_BUILD_DIR);
+  std::string tried;
+  for (const std::string& dir : dirs) {
+    const std::string path = dir + "/" + file;
+    if (access(path.c_str(), F_OK) != 0) {
+      tried += "\n  " + path + ": not found";
+      continue;
+    }
+    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr) {
+      const char* why = dlerror();
+      tried += "\n  " + path + ": " + (why != nullptr ? why : "cannot be loaded");
+      continue;
+    }
+    using Entry = const VendorAdapter* (*)();
+    const auto entry =
+        reinterpret_cast<Entry>(dlsym(handle, HEXSWARM_VENDOR_ADAPTER_SYMBOL));
+    const VendorAdapter* adapter = entry != nullptr ? entry() : nullptr;
+    if (adapter == nullptr || adapter->version != kVendorAdapterVersion ||
+        std::string(adapter->vendor) != vendor) {
+      tried += "\n  " + path + ": not a hexswarm " + vendor + " adapter of version " +
+               std::to_string(kVendorAdapterVersion);
+      continue;
+    }
+    return *adapter;
+  }
+  throw TransportError("DDS vendor '" + vendor + "' was built but its adapter module could "
+                       "not be loaded (set " + kAdapterDirEnvVar + " to its directory):" + tried);
 }
 
 }  // namespace
@@ -60,38 +114,17 @@ std::string ResolveVendor(const std::string& flag_value) {
 
 std::unique_ptr<SwarmTransport> CreateSwarmTransport(const std::string& vendor,
                                                      const DdsEndpointConfig& config) {
-#ifdef HEXSWARM_WITH_FASTDDS
-  if (vendor == kFastDds) return fastdds::CreateFastDdsSwarmTransport(config);
-#endif
-#ifdef HEXSWARM_WITH_CYCLONEDDS
-  if (vendor == kCycloneDds) return cyclonedds::CreateCycloneDdsSwarmTransport(config);
-#endif
-  (void)config;
-  NotAvailable(vendor);
+  return Adapter(vendor).create_swarm_transport(config);
 }
 
 std::unique_ptr<AgentWorldLink> CreateAgentWorldLink(const std::string& vendor,
                                                      const DdsEndpointConfig& config) {
-#ifdef HEXSWARM_WITH_FASTDDS
-  if (vendor == kFastDds) return fastdds::CreateFastDdsAgentWorldLink(config);
-#endif
-#ifdef HEXSWARM_WITH_CYCLONEDDS
-  if (vendor == kCycloneDds) return cyclonedds::CreateCycloneDdsAgentWorldLink(config);
-#endif
-  (void)config;
-  NotAvailable(vendor);
+  return Adapter(vendor).create_agent_world_link(config);
 }
 
 std::unique_ptr<WorldAgentLink> CreateWorldAgentLink(const std::string& vendor,
                                                      const DdsEndpointConfig& config) {
-#ifdef HEXSWARM_WITH_FASTDDS
-  if (vendor == kFastDds) return fastdds::CreateFastDdsWorldAgentLink(config);
-#endif
-#ifdef HEXSWARM_WITH_CYCLONEDDS
-  if (vendor == kCycloneDds) return cyclonedds::CreateCycloneDdsWorldAgentLink(config);
-#endif
-  (void)config;
-  NotAvailable(vendor);
+  return Adapter(vendor).create_world_agent_link(config);
 }
 
 }  // namespace hexswarm

@@ -1,6 +1,8 @@
 // Creates DDS endpoints by vendor name, chosen at run time. Naming a vendor
 // that was not built, or an unknown name, throws hexswarm::TransportError
 // listing what is built; there is never a silent fallback to another vendor.
+// The named vendor's adapter is a module loaded on first use
+// (vendor_adapter.h), so a process maps only the vendors it uses.
 #ifndef HEXSWARM_TRANSPORT_TRANSPORT_FACTORY_H_
 #define HEXSWARM_TRANSPORT_TRANSPORT_FACTORY_H_
 
@@ -16,8 +18,12 @@ namespace hexswarm {
 
 // The environment variable naming the vendor when no flag does.
 inline constexpr char kDdsVendorEnvVar[] = "HEXSWARM_DDS";
+// The environment variable naming a directory searched first for the
+// adapter modules (libhexswarm_<vendor>.so).
+inline constexpr char kAdapterDirEnvVar[] = "HEXSWARM_ADAPTER_DIR";
 
-// The vendors built into this binary, in a fixed order: "fastdds", "cyclonedds".
+// The vendors this build has (their adapter modules were built), in a fixed
+// order: "fastdds", "cyclonedds".
 std::vector<std::string> AvailableVendors();
 
 // The vendor to use: `flag_value` if not empty, else the value of the
