@@ -35,6 +35,22 @@ set(HEXSWARM_ADAPTER_DIR ${CMAKE_BINARY_DIR}/lib/hexswarm)
 set_target_properties(hexswarm_transport_dds_common hexswarm_qos
   PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# hexswarm_vendor_module(<vendor>): the adapter module libhexswarm_<vendor>.so
+# (hexswarm/transport/vendor_adapter.h) around hexswarm_transport_<vendor>,
+# which the factory loads when the vendor is named: only processes that use
+# the vendor map it.
+function(hexswarm_vendor_module vendor)
+  set_target_properties(hexswarm_transport_${vendor} hexswarm_${vendor}_internal
+    PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_library(hexswarm_module_${vendor} MODULE ${vendor}_module.cc)
+  set_target_properties(hexswarm_module_${vendor} PROPERTIES
+    OUTPUT_NAME hexswarm_${vendor}
+    LIBRARY_OUTPUT_DIRECTORY ${HEXSWARM_ADAPTER_DIR})
+  target_include_directories(hexswarm_module_${vendor} PRIVATE ${HEXSWARM_AGENT_SRC_DIR})
+  target_link_libraries(hexswarm_module_${vendor}
+    PRIVATE hexswarm_transport_${vendor} hexswarm::warnings)
+endfunction()
+
 if(HEXSWARM_WITH_FASTDDS)
   add_subdirectory(fastdds)
 endif()

@@ -24,13 +24,5 @@ target_link_libraries(hexswarm_transport_cyclonedds
   PUBLIC hexswarm::core hexswarm::qos
   PRIVATE hexswarm_cyclonedds_internal hexswarm_transport_dds_common hexswarm::warnings)
 
-# The module the transport factory loads when "cyclonedds" is named
-# (hexswarm/transport/vendor_adapter.h): only processes that use cyclonedds map it.
-set_target_properties(hexswarm_transport_cyclonedds hexswarm_cyclonedds_internal
-  PROPERTIES POSITION_INDEPENDENT_CODE ON)
-add_library(hexswarm_module_cyclonedds MODULE cyclonedds_module.cc)
-set_target_properties(hexswarm_module_cyclonedds PROPERTIES
-  OUTPUT_NAME hexswarm_cyclonedds
-  LIBRARY_OUTPUT_DIRECTORY ${HEXSWARM_ADAPTER_DIR})
-target_include_directories(hexswarm_module_cyclonedds PRIVATE ${HEXSWARM_AGENT_SRC_DIR})
-target_link_libraries(hexswarm_module_cyclonedds PRIVATE hexswarm_transport_cyclonedds hexswarm::warnings)
+# The module the transport factory loads when "cyclonedds" is named.
+hexswarm_vendor_module(cyclonedds)

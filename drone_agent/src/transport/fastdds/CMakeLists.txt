@@ -41,13 +41,5 @@ target_link_libraries(hexswarm_transport_fastdds
   PUBLIC hexswarm::core hexswarm::qos
   PRIVATE hexswarm_fastdds_internal hexswarm_transport_dds_common hexswarm::warnings)
 
-# The module the transport factory loads when "fastdds" is named
-# (hexswarm/transport/vendor_adapter.h): only processes that use fastdds map it.
-set_target_properties(hexswarm_transport_fastdds hexswarm_fastdds_internal
-  PROPERTIES POSITION_INDEPENDENT_CODE ON)
-add_library(hexswarm_module_fastdds MODULE fastdds_module.cc)
-set_target_properties(hexswarm_module_fastdds PROPERTIES
-  OUTPUT_NAME hexswarm_fastdds
-  LIBRARY_OUTPUT_DIRECTORY ${HEXSWARM_ADAPTER_DIR})
-target_include_directories(hexswarm_module_fastdds PRIVATE ${HEXSWARM_AGENT_SRC_DIR})
-target_link_libraries(hexswarm_module_fastdds PRIVATE hexswarm_transport_fastdds hexswarm::warnings)
+# The module the transport factory loads when "fastdds" is named.
+hexswarm_vendor_module(fastdds)
