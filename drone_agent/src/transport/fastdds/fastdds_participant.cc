@@ -1,9 +1,12 @@
 #include "transport/fastdds/fastdds_participant.h"
 
+#include <memory>
 #include <mutex>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/log/StdoutErrConsumer.hpp>
 
 #include "transport/fastdds/fastdds_error.h"
 
@@ -23,6 +26,13 @@ FastDdsParticipant::FastDdsParticipant(std::int32_t domain, const std::string& p
   // participants from several threads at once.
   static std::mutex profiles_mu;
   std::lock_guard<std::mutex> lock(profiles_mu);
+  // Fast DDS logs to stdout by default, where a process's own output (the
+  // launcher's JSON) goes: every Fast DDS message goes to stderr instead.
+  // Idempotent: the one consumer is set again with each participant.
+  auto to_stderr = std::make_unique<dds::StdoutErrConsumer>();
+  to_stderr->stderr_threshold(dds::Log::Kind::Info);
+  dds::Log::ClearConsumers();
+  dds::Log::RegisterConsumer(std::move(to_stderr));
   if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     if (profiles_file.empty()) {
       ThrowFastDdsError("participant profile '" + profile + "'",
