@@ -74,14 +74,6 @@ class FakeLink final : public AgentWorldLink {
 
 class AgentNodeStart : public ::testing::Test {
  protected:
-  static GridSpec Spec() {
-    GridSpec s;
-    s.kind = GridKind::kSquare;
-    s.width = 30;
-    s.height = 30;
-    s.subarea = 3;
-    return s;
-  }
   AgentNodeResult RunWith(std::optional<Observation> first, bool rejoin) {
     AgentParams params;
     params.radius = 4;  // zones of side 5: 6 x 6 of them
@@ -104,7 +96,7 @@ class AgentNodeStart : public ::testing::Test {
     return kNoCell;
   }
 
-  const Grid grid_{Spec()};
+  const Grid grid_{GridSpec{GridKind::kSquare, 30, 30, 3}};
   Events events_;
   RecordingTransport transport_{&events_};
 };

@@ -15,15 +15,6 @@ namespace {
 
 using Zones = std::vector<std::int32_t>;
 
-GridSpec Spec(GridKind kind, int w, int h) {
-  GridSpec s;
-  s.kind = kind;
-  s.width = w;
-  s.height = h;
-  s.subarea = 3;
-  return s;
-}
-
 bool IsSortedUnique(const Zones& z) {
   return std::adjacent_find(z.begin(), z.end(), std::greater_equal<>()) == z.end();
 }
@@ -37,7 +28,7 @@ Zones Sorted(std::set<std::int32_t> s) { return Zones(s.begin(), s.end()); }
 // Square 30 x 30, radius 8: zones of side 9, 4 x 4 of them (the last ones clipped).
 class SquareZones : public ::testing::Test {
  protected:
-  const Grid grid_{Spec(GridKind::kSquare, 30, 30)};
+  const Grid grid_{GridSpec{GridKind::kSquare, 30, 30, 3}};
   const ZoneMap zones_{grid_, 8.0};
   CellIndex At(int x, int y) const { return grid_.Index(x, y); }
 };
@@ -157,7 +148,7 @@ std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
 
 class ZonesOnEveryCell : public ::testing::TestWithParam<Case> {
  protected:
-  const Grid grid_{Spec(GetParam().kind, GetParam().width, GetParam().height)};
+  const Grid grid_{GridSpec{GetParam().kind, GetParam().width, GetParam().height, 3}};
   const ZoneMap zones_{grid_, GetParam().radius};
 };
 
@@ -217,7 +208,7 @@ INSTANTIATE_TEST_SUITE_P(Grids, ZonesOnEveryCell,
                          CaseName);
 
 TEST(HexZones, DeepInsideAZoneNothingIsAheadNearABorderTheNextZoneIs) {
-  const Grid grid(Spec(GridKind::kHex, 30, 30));
+  const Grid grid(GridSpec{GridKind::kHex, 30, 30, 3});
   // Side 9; centres (x * sqrt(3) / 2, y + (x & 1) / 2), x up to 25.1: 3 x 4 zones.
   const ZoneMap zones(grid, 8.0);
   ASSERT_EQ(zones.zones_x(), 3);

@@ -64,11 +64,16 @@ std::optional<Observation> AgentNode::Prepare(const std::atomic<bool>& stop) {
     }
     if (!first) std::this_thread::sleep_for(milliseconds(5));
   }
-  if (!first) return std::nullopt;
-  hood_ = zones_.NeighbourhoodAhead(first->position, kLookAheadMoves);
+  if (first) MoveTo(first->position);
+  return first;
+}
+
+void AgentNode::MoveTo(CellIndex position) {
+  Neighbourhood hood = zones_.NeighbourhoodAhead(position, kLookAheadMoves);
+  if (hood_set_ && hood == hood_) return;
+  hood_ = std::move(hood);
   transport_->SetNeighbourhood(hood_);
   hood_set_ = true;
-  return first;
 }
 
 AgentNodeResult AgentNode::Run(const std::atomic<bool>& stop) {
@@ -144,20 +149,12 @@ void AgentNode::Gather(const std::atomic<bool>& stop) {
 }
 
 bool AgentNode::StepOnce(const Tick& tick, const Observation& obs, const std::atomic<bool>& stop) {
-  if (!hood_set_) {  // the first step: nothing was published before it
-    hood_ = zones_.NeighbourhoodAhead(obs.position, kLookAheadMoves);
-    transport_->SetNeighbourhood(hood_);
-    hood_set_ = true;
-  }
+  if (!hood_set_) MoveTo(obs.position);  // the first step: nothing was published before it
   gatherer_.Begin(tick, hood_);
   Gather(stop);
   if (stop.load()) return false;
   const Inbox& inbox = gatherer_.Finish();
-  Neighbourhood hood = zones_.NeighbourhoodAhead(obs.position, kLookAheadMoves);
-  if (!(hood == hood_)) {
-    hood_ = std::move(hood);
-    transport_->SetNeighbourhood(hood_);
-  }
+  MoveTo(obs.position);
   StepOutput out = agent_.Act(obs, inbox);
   MoveReport report;
   report.move = out.move;

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "hexswarm/core/errors.h"
@@ -26,6 +27,11 @@ std::string Listed() {
                        Listed() + " (known vendors: fastdds, cyclonedds)");
 }
 
+bool Built(const std::string& vendor) {
+  const std::vector<std::string> built = AvailableVendors();
+  return std::find(built.begin(), built.end(), vendor) != built.end();
+}
+
 std::string ExecutableDir() {
   char path[4096];
   const ssize_t n = readlink("/proc/self/exe", path, sizeof path - 1);
@@ -42,9 +48,7 @@ std::string ExecutableDir() {
 // caller. A vendor that was built but whose module cannot be loaded is an
 // error naming every place tried.
 const VendorAdapter& Adapter(const std::string& vendor) {
-  bool built = false;
-  for (const auto& v : AvailableVendors()) built = built || v == vendor;
-  if (!built) NotAvailable(vendor);
+  if (!Built(vendor)) NotAvailable(vendor);
   const std::string file = "libhexswarm_" + vendor + ".so";
   std::vector<std::string> dirs;
   if (const char* env = std::getenv(kAdapterDirEnvVar); env != nullptr && *env != '\0') {
@@ -106,9 +110,7 @@ std::string ResolveVendor(const std::string& flag_value) {
     throw TransportError(std::string("no DDS vendor named: pass one or set ") +
                          kDdsVendorEnvVar + "; this build has: " + Listed());
   }
-  for (const auto& v : AvailableVendors()) {
-    if (v == vendor) return vendor;
-  }
+  if (Built(vendor)) return vendor;
   NotAvailable(vendor);
 }
 

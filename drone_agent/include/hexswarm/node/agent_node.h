@@ -59,6 +59,9 @@ class AgentNode {
 
  private:
   std::optional<Observation> Prepare(const std::atomic<bool>& stop);
+  // The neighbourhood (with the zones ahead) of `position`, given to the
+  // transport if it is new.
+  void MoveTo(CellIndex position);
   bool StepOnce(const Tick& tick, const Observation& obs, const std::atomic<bool>& stop);
   void Gather(const std::atomic<bool>& stop);
   void Beat(Step step, AgentState state, bool force);

@@ -96,7 +96,6 @@ void DdsSwarmTransport::UseLocked(const Neighbourhood& hood) {
   mark(&writers_, publish_ahead);
   writer_ = Ensure(&writers_, own_zone_, kMaxCachedWriters, channels_.make_delta_writer,
                    &writers_created_);
-  listening_.clear();
   for (const auto zone : listen_zones_) {
     listening_.push_back(Ensure(&readers_, zone, kMaxCachedReaders, channels_.make_delta_reader,
                                 &readers_created_));
