@@ -12,6 +12,7 @@
 #include <regex>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -59,7 +60,16 @@ class Rogue {
   void Run(const std::atomic<bool>& stop) {
     Step next = 0;
     while (!stop.load()) {
-      const auto tick = link_->WaitForTick(next, std::chrono::milliseconds(100));
+      auto tick = link_->WaitForTick(next, std::chrono::milliseconds(100));
+      // The newest tick only: a rogue that fell behind a fast lockstep run
+      // would stamp its messages with steps the agents have passed, and the
+      // gatherer discards those as late before any check counts them (seen
+      // in CI: no stale drop at all).
+      while (tick) {
+        auto newer = link_->WaitForTick(tick->step + 1, std::chrono::milliseconds(0));
+        if (!newer) break;
+        tick = std::move(newer);
+      }
       for (auto& tx : zone_tx_) {
         for (Intent& i : tx->TakeIntents()) seen_.push_back(i);
         tx->TakeMapDeltas();
