@@ -13,4 +13,4 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libfastrtps-dev libfastcdr-dev fastddsgen cyclonedds-dev cyclonedds-tools \
   python3 python3-matplotlib python3-numpy python3-scipy \
   libxml2-utils iproute2 procps \
-  nftables podman runc netavark aardvark-dns util-linux podman-compose
+  nftables iptables podman runc netavark aardvark-dns util-linux podman-compose
