@@ -99,3 +99,19 @@ target_sources(ground_world PRIVATE
   src/cli/plot_command.cc
 )
 target_link_libraries(ground_world PRIVATE hexswarm::sweep)
+
+# ground_world doctor: what each feature needs, checked on this host.
+add_library(hexswarm_doctor
+  src/doctor/check.cc
+  src/doctor/kernel_probe.cc
+  src/doctor/doctor.cc
+  src/doctor/doctor_report.cc
+  src/doctor/system_host_probe.cc
+)
+add_library(hexswarm::doctor ALIAS hexswarm_doctor)
+target_include_directories(hexswarm_doctor PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
+target_link_libraries(hexswarm_doctor
+  PRIVATE hexswarm::drill nlohmann_json::nlohmann_json hexswarm::warnings)
+target_sources(ground_world PRIVATE src/cli/doctor_command.cc)
+target_link_libraries(ground_world PRIVATE hexswarm::doctor)

@@ -7,12 +7,13 @@
 #
 #   compose-smoke.sh BUILD_DIR [WORK_DIR]
 set -euo pipefail
-if [ "$(id -u)" -ne 0 ]; then echo "SKIPPED: needs root"; exit 77; fi
-for tool in podman runc podman-compose; do
-  command -v "$tool" >/dev/null || { echo "SKIPPED: $tool is not installed (deploy/install_deps.sh)"; exit 77; }
-done
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build="$(cd "$1" && pwd)"
+# Exit 77 (skipped) with doctor's lines when a prerequisite is missing.
+if ! need=$("$build/ground_world/ground_world" doctor --only "netns drills,podman drills,compose"); then
+  printf '%s\n' "$need" | grep MISSING
+  echo "SKIPPED: ground_world doctor finds something missing"; exit 77
+fi
 work="${2:-$(mktemp -d /tmp/hexswarm-compose.XXXXXX)}"
 mkdir -p "$work"
 export CONTAINERS_CONF="$HERE/containers.conf"

@@ -69,7 +69,8 @@ add_test(NAME drill_netns_mixed_peers_loss30
     $<TARGET_FILE:ground_world> ${_drills}/loss30.yaml netns mixed p 5 peers)
 set_tests_properties(drill_netns_mixed_peers_loss30 PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 300)
 
-add_test(NAME drill_hosts_tool COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hosts_tool_test.sh)
+add_test(NAME drill_hosts_tool
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hosts_tool_test.sh $<TARGET_FILE:ground_world>)
 set_tests_properties(drill_hosts_tool PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 60)
 
 # A restarted world resumes the run from its checkpoint.

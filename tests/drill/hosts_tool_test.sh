@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
 # deploy/hosts/hexswarm-hosts: addresses, multicast route, generated DDS files
 # (peers mode names every host), idempotent down, and `with` tearing down
-# after a failing command. Exit 77 (skipped) when not root.
+# after a failing command. Exit 77 (skipped, with doctor's lines) when a
+# prerequisite is missing.
+#   hosts_tool_test.sh GROUND_WORLD
 set -euo pipefail
 tool="$(dirname "$0")/../../deploy/hosts/hexswarm-hosts"
-if [ "$(id -u)" -ne 0 ]; then echo "SKIPPED: needs root"; exit 77; fi
+# shellcheck source-path=SCRIPTDIR source=../support/require.sh
+source "$(dirname "$0")/../support/require.sh"
+require "$1" "netns drills"
 run="h$(( $$ % 100000 ))"
 work="$(mktemp -d /tmp/hexswarm-hosts-test.XXXXXX)"
 trap '"$tool" down --run "$run"; rm -rf "$work"' EXIT

@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # SIGINT in the middle of a drill (a fault applied, probes running): the
 # runner must undo the fault, stop every process and tear the hosts down, and
-# exit 130. Exit 77 (skipped) when not root.
+# exit 130. Exit 77 (skipped, with doctor's lines) when a prerequisite is missing.
 #   interrupt_test.sh GROUND_WORLD DRILL_FILE HOSTS
 set -euo pipefail
 # shellcheck source-path=SCRIPTDIR source=leftovers.sh
 source "$(dirname "$0")/leftovers.sh"
 gw="$1" drill="$2" hosts="$3"
-if [ "$(id -u)" -ne 0 ]; then echo "SKIPPED: drills need root"; exit 77; fi
-if [ "$hosts" = podman ] && ! command -v podman >/dev/null; then echo "SKIPPED: podman is not installed"; exit 77; fi
+# shellcheck source-path=SCRIPTDIR source=../support/require.sh
+source "$(dirname "$0")/../support/require.sh"
+if [ "$hosts" = podman ]; then require "$gw" "netns drills" "podman drills"; else require "$gw" "netns drills"; fi
 run="i$(( $$ % 100000 ))"
 work="$(mktemp -d /tmp/hexswarm-drill-int.XXXXXX)"
 trap 'rm -rf "$work"' EXIT

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # One drill as a ctest test: runs `ground_world drill` and checks its JSON,
 # then checks that nothing of the run is left (namespaces, links, containers,
-# networks). Exit 77 (ctest: skipped) with a message when not root, or when
-# podman/runc are missing for --hosts podman.
+# networks). Exit 77 (ctest: skipped) with doctor's lines when something the
+# drill needs is missing (root, the tools, podman for --hosts podman).
 #
 #   run_drill_test.sh GROUND_WORLD DRILL_FILE HOSTS DDS RUN_NAME MAX_LOST_PERCENT [DISCOVERY]
 set -euo pipefail
@@ -11,17 +11,9 @@ source "$(dirname "$0")/leftovers.sh"
 gw="$1" drill="$2" hosts="$3" dds="$4" max_lost="$6" discovery="${7:-multicast}"
 # Unique per process, so parallel test runs (other build trees) never collide.
 run="${5}$(( $$ % 10000 ))"
-if [ "$(id -u)" -ne 0 ]; then
-  echo "SKIPPED: drills need root (network namespaces, nftables, tc, podman)"; exit 77
-fi
-for tool in ip nft tc; do
-  command -v "$tool" >/dev/null || { echo "SKIPPED: $tool is not installed (deploy/install_deps.sh)"; exit 77; }
-done
-if [ "$hosts" = podman ]; then
-  for tool in podman runc nsenter; do
-    command -v "$tool" >/dev/null || { echo "SKIPPED: $tool is not installed (deploy/install_deps.sh)"; exit 77; }
-  done
-fi
+# shellcheck source-path=SCRIPTDIR source=../support/require.sh
+source "$(dirname "$0")/../support/require.sh"
+if [ "$hosts" = podman ]; then require "$gw" "netns drills" "podman drills"; else require "$gw" "netns drills"; fi
 work="$(mktemp -d /tmp/hexswarm-drill-test.XXXXXX)"
 tool="$(dirname "$0")/../../deploy/hosts/hexswarm-hosts"
 [ "$hosts" = podman ] && tool="$(dirname "$0")/../../deploy/podman/hexswarm-podman"

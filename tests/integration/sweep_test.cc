@@ -51,10 +51,11 @@ std::vector<std::string> Fields(const std::string& line) {
   return f;
 }
 
-bool HaveMatplotlib() {
-  const char* env = std::getenv("HEXSWARM_PYTHON");
-  const std::string python = env && *env ? env : (fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3");
-  return std::system((python + " -c 'import matplotlib, numpy, scipy' >/dev/null 2>&1").c_str()) == 0;
+// "" when `ground_world doctor` finds everything the plots need; else its
+// lines for what is missing (the skip message).
+std::string PlotsMissing() {
+  const Result r = Gw("doctor --only plot");
+  return r.code == 0 ? "" : r.out;
 }
 
 class SweepTest : public ::testing::Test {
@@ -173,7 +174,7 @@ TEST_F(SweepTest, RefusesToOverwriteAndBadShards) {
 
 TEST_F(SweepTest, EveryFigureIsWritten) {
   ASSERT_EQ(full_.code, 0) << full_.out;
-  if (!HaveMatplotlib()) GTEST_SKIP() << "python3 with matplotlib, numpy and scipy is absent";
+  if (const std::string missing = PlotsMissing(); !missing.empty()) GTEST_SKIP() << missing;
   const Result r = Gw("plot --sweep " + Dir("full"));
   ASSERT_EQ(r.code, 0) << r.out;
   const fs::path figs = fs::path(Dir("full")) / "figures";
@@ -191,7 +192,7 @@ TEST_F(SweepTest, EveryFigureIsWritten) {
 }
 
 TEST_F(SweepTest, MapPicturesForSquareAndHex) {
-  if (!HaveMatplotlib()) GTEST_SKIP() << "python3 with matplotlib is absent";
+  if (const std::string missing = PlotsMissing(); !missing.empty()) GTEST_SKIP() << missing;
   for (const char* alg : {"qrnn-src", "whrnn-src"}) {
     const std::string base = Dir(std::string("map_") + alg);
     const Result r = Gw(std::string("run --algorithm ") + alg +

@@ -47,7 +47,12 @@ std::string ExecutableDir() {
 // counts references) and never unloaded: objects it made may outlive any
 // caller. A vendor that was built but whose module cannot be loaded is an
 // error naming every place tried.
-const VendorAdapter& Adapter(const std::string& vendor) {
+struct LoadedAdapter {
+  const VendorAdapter* adapter;
+  std::string path;
+};
+
+LoadedAdapter Load(const std::string& vendor) {
   if (!Built(vendor)) NotAvailable(vendor);
   const std::string file = "libhexswarm_" + vendor + ".so";
   std::vector<std::string> dirs;
@@ -81,13 +86,17 @@ const VendorAdapter& Adapter(const std::string& vendor) {
                std::to_string(kVendorAdapterVersion);
       continue;
     }
-    return *adapter;
+    return {adapter, path};
   }
   throw TransportError("DDS vendor '" + vendor + "' was built but its adapter module could "
                        "not be loaded (set " + kAdapterDirEnvVar + " to its directory):" + tried);
 }
 
+const VendorAdapter& Adapter(const std::string& vendor) { return *Load(vendor).adapter; }
+
 }  // namespace
+
+std::string AdapterModulePath(const std::string& vendor) { return Load(vendor).path; }
 
 std::vector<std::string> AvailableVendors() {
   std::vector<std::string> out;

@@ -7,6 +7,7 @@
 
 #include "cli_main.h"
 #include "command.h"
+#include "doctor_command.h"
 #include "drill_command.h"
 #include "launch_command.h"
 #include "plot_command.h"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   commands.push_back(hexswarm::cli::MakeDrillCommand(&app));
   commands.push_back(hexswarm::cli::MakeWorldCommand(&app));
   commands.push_back(hexswarm::cli::MakeLaunchCommand(&app));
+  commands.push_back(hexswarm::cli::MakeDoctorCommand(&app));
   return hexswarm::cli::ParseAndRun("ground_world", &app, argc, argv, [&] {
     for (const auto& command : commands) {
       if (command.app->parsed()) return command.run();

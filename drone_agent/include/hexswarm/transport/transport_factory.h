@@ -26,6 +26,11 @@ inline constexpr char kAdapterDirEnvVar[] = "HEXSWARM_ADAPTER_DIR";
 // order: "fastdds", "cyclonedds".
 std::vector<std::string> AvailableVendors();
 
+// Loads the named vendor's adapter module (as the Create* functions do) and
+// returns the file it was loaded from. Throws TransportError naming every
+// place tried when it cannot be loaded.
+std::string AdapterModulePath(const std::string& vendor);
+
 // The vendor to use: `flag_value` if not empty, else the value of the
 // environment variable HEXSWARM_DDS. Throws TransportError if both are empty
 // or the name is not an available vendor.

@@ -1,0 +1,110 @@
+#include "doctor_command.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "doctor/doctor.h"
+#include "doctor/doctor_report.h"
+#include "doctor/system_host_probe.h"
+#include "hexswarm/core/errors.h"
+#include "hexswarm/node/run_config.h"
+#include "hexswarm/transport/transport_factory.h"
+#include "sweep/python_plots.h"
+
+namespace hexswarm::cli {
+namespace {
+
+struct DoctorFlags {
+  bool json = false;
+  std::vector<std::string> only;
+  std::string qos_dir;
+};
+
+// The vendors hexswarm knows, the Debian package of each one's runtime and
+// the files each reads from the QoS directory.
+struct KnownVendor {
+  const char* name;
+  const char* package;
+  std::vector<std::string> files;
+};
+
+const std::vector<KnownVendor>& KnownVendors() {
+  static const auto* vendors = new std::vector<KnownVendor>{
+      {"fastdds", "libfastrtps2.9", {"fastdds_profiles.xml"}},
+      {"cyclonedds", "libddsc0debian", {"cyclonedds.xml"}},
+  };
+  return *vendors;
+}
+
+doctor::Inputs Gather(const DoctorFlags& flags) {
+  doctor::Inputs in;
+  const std::vector<std::string> built = AvailableVendors();
+  for (const KnownVendor& k : KnownVendors()) {
+    doctor::VendorInputs v;
+    v.name = k.name;
+    v.package = k.package;
+    v.config_files = k.files;
+    v.built = std::find(built.begin(), built.end(), k.name) != built.end();
+    if (v.built) {
+      try {
+        v.module_path = AdapterModulePath(k.name);
+      } catch (const TransportError& e) {
+        v.module_error = e.what();
+      }
+    }
+    in.vendors.push_back(v);
+  }
+  in.qos_dir = flags.qos_dir.empty() ? DefaultQosDir() : flags.qos_dir;
+  in.python = sweep::PythonInterpreter();
+  in.plots_dir = sweep::PlotsDir();
+  const char* tmp = std::getenv("TMPDIR");
+  in.tmp_dir = tmp != nullptr && *tmp != '\0' ? tmp : "/tmp";
+  return in;
+}
+
+int RunDoctorCommand(const DoctorFlags& flags) {
+  doctor::SystemHostProbe probe;
+  const doctor::Inputs inputs = Gather(flags);
+  // Only the features asked for are checked; a check named alone needs all.
+  const std::vector<std::string> known = doctor::Features(inputs);
+  std::vector<std::string> features;
+  for (const std::string& name : flags.only) {
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      features.clear();
+      break;
+    }
+    features.push_back(name);
+  }
+  const auto all = doctor::RunDoctor(inputs, probe, features);
+  const auto checks = doctor::Select(all, flags.only);
+  if (checks.empty()) {
+    std::vector<std::string> names = known;
+    for (const auto& c : all) {
+      if (std::find(names.begin(), names.end(), c.name) == names.end()) names.push_back(c.name);
+    }
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw ConfigError("only", "'" + flags.only.front() + "'", "a feature or check: " + list);
+  }
+  std::cout << (flags.json ? doctor::JsonReport(checks) + "\n" : doctor::TextReport(checks));
+  return doctor::MissingCount(checks) == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+Command MakeDoctorCommand(CLI::App* parent) {
+  auto flags = std::make_shared<DoctorFlags>();
+  CLI::App* cmd = parent->add_subcommand(
+      "doctor", "Check what each feature needs on this host (exit 1 if something is missing)");
+  cmd->add_flag("--json", flags->json, "print the checks as JSON");
+  cmd->add_option("--only", flags->only, "only these checks or features (comma-separated)")
+      ->delimiter(',');
+  cmd->add_option("--qos-dir", flags->qos_dir, "the qos_profiles directory to check");
+  return {cmd, [flags] { return RunDoctorCommand(*flags); }};
+}
+
+}  // namespace hexswarm::cli
