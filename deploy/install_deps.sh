@@ -11,6 +11,6 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev \
   libcli11-dev nlohmann-json3-dev libfmt-dev \
   libfastrtps-dev libfastcdr-dev fastddsgen cyclonedds-dev cyclonedds-tools \
-  python3 python3-matplotlib python3-numpy python3-scipy \
+  python3 python3-matplotlib python3-numpy python3-scipy libcairo2-dev fonts-dejavu-core \
   libxml2-utils iproute2 procps \
   nftables iptables podman runc netavark aardvark-dns util-linux podman-compose

@@ -70,6 +70,7 @@ target_link_libraries(ground_world PRIVATE
   hexswarm::sim hexswarm::config hexswarm::scenario_flags hexswarm::dds_world
   hexswarm::transport_dds CLI11::CLI11 hexswarm::warnings)
 
+add_subdirectory(src/render)  # map pictures (cairo)
 add_subdirectory(src/drill)  # ground_world drill: network-failure drills
 
 # The sweep (issue 3): grid search, held-out evaluation, shards, figures.
@@ -91,8 +92,8 @@ target_compile_definitions(hexswarm_sweep PRIVATE
   HEXSWARM_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")
 find_package(Threads REQUIRED)
 target_link_libraries(hexswarm_sweep
-  PUBLIC hexswarm::sim
-  PRIVATE hexswarm::config nlohmann_json::nlohmann_json Threads::Threads hexswarm::warnings)
+  PUBLIC hexswarm::sim hexswarm::render
+  PRIVATE hexswarm::config nlohmann_json::nlohmann_json fmt::fmt Threads::Threads hexswarm::warnings)
 target_sources(ground_world PRIVATE
   src/cli/sweep_command.cc
   src/cli/sweep_merge_command.cc

@@ -192,21 +192,34 @@ TEST_F(SweepTest, EveryFigureIsWritten) {
 }
 
 TEST_F(SweepTest, MapPicturesForSquareAndHex) {
-  if (const std::string missing = PlotsMissing(); !missing.empty()) GTEST_SKIP() << missing;
   for (const char* alg : {"qrnn-src", "whrnn-src"}) {
     const std::string base = Dir(std::string("map_") + alg);
     const Result r = Gw(std::string("run --algorithm ") + alg +
                         " --width 12 --height 10 --drones 3 --max-steps 30 --render " + base +
                         ".png --render " + base + ".svg");
     ASSERT_EQ(r.code, 0) << r.out;
-    for (const char* ext : {".png", ".svg", ".map.json"}) {
+    for (const char* ext : {".png", ".svg"}) {
       ASSERT_TRUE(fs::exists(base + ext)) << base << ext;
       EXPECT_GT(fs::file_size(base + ext), 1000u) << base << ext;
+      EXPECT_NE(r.out.find("map written to " + base + ext + " ("), std::string::npos) << r.out;
     }
-    EXPECT_NE(Read(base + ".map.json").find(std::string("\"grid\":\"") +
-                                            (std::string(alg) == "qrnn-src" ? "square" : "hex")),
-              std::string::npos);
+    EXPECT_FALSE(fs::exists(base + ".map.json")) << "no data file beside the picture";
+    EXPECT_EQ(Read(base + ".png").substr(1, 3), "PNG");
+    EXPECT_NE(Read(base + ".svg").find("<svg"), std::string::npos);
   }
+}
+
+TEST_F(SweepTest, AMapPictureOfAnotherKindIsRefusedBeforeTheRun) {
+  const std::string base = Dir("map_refused");
+  const Result r = Gw("run --width 12 --height 10 --drones 3 --render " + base + ".png --render " +
+                      base + ".jpg");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("invalid value for 'render': '" + base + ".jpg' (allowed: a .png or .svg file)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("full coverage"), std::string::npos) << "refused before the run";
+  EXPECT_FALSE(fs::exists(base + ".png"));
+  EXPECT_FALSE(fs::exists(base + ".jpg"));
 }
 
 }  // namespace

@@ -19,12 +19,24 @@ struct RunOptions {
   std::vector<std::string> render;  // map pictures, .png or .svg
 };
 
+// The steps of each drone's path drawn in a map picture.
+constexpr std::size_t kPathSteps = 30;
+
 int Run(const RunOptions& options) {
   const Scenario scenario = LoadFromFlags(options.scenario);
+  sweep::CheckRenderOutputs(options.render);
   Simulation sim(scenario);  // validates the world before anything runs
-  const RunMetrics metrics = sim.Run();
+  sweep::PathHistory paths(options.render.empty() ? 0 : kPathSteps);
+  if (options.render.empty()) {
+    sim.Run();
+  } else {
+    while (sim.StepOnce()) paths.Add(sim.world_run().positions());
+  }
+  const RunMetrics metrics = sim.Metrics();
   std::cout << (options.json ? MetricsToJson(metrics) + "\n" : MetricsSummary(metrics));
-  sweep::RenderMap(sim, metrics, options.render);
+  for (const std::string& written : sweep::RenderMap(sim, metrics, paths, options.render)) {
+    std::cerr << "ground_world: map written to " << written << "\n";
+  }
   return 0;
 }
 
@@ -37,8 +49,8 @@ Command MakeRunCommand(CLI::App* parent) {
   AddScenarioFlags(cmd, &options->scenario);
   cmd->add_flag("--json", options->json, "print the metrics as JSON");
   cmd->add_option("--render", options->render,
-                  "draw the map of the run (obstacles, visit counts) to FILE.png or "
-                  "FILE.svg; may be repeated");
+                  "draw the map at the end of the run (obstacles, visit counts, subareas, "
+                  "drones and their last 30 steps) to FILE.png or FILE.svg; may be repeated");
   return {cmd, [options] { return Run(*options); }};
 }
 

@@ -1,23 +1,43 @@
-// A run's map as data for ground_world/plots/render_map.py (the paper's
-// Figs. 5 and 6): the grid, obstacles, every cell's visit count, subareas and
-// where the drones are.
+// A run's map as a picture (hexswarm::render): the grid, obstacles, every
+// cell's visit count, subareas, and the drones where they are with their
+// recent paths, for `ground_world run --render`.
 #ifndef HEXSWARM_GROUND_WORLD_SWEEP_MAP_RENDER_H_
 #define HEXSWARM_GROUND_WORLD_SWEEP_MAP_RENDER_H_
 
+#include <cstddef>
+#include <deque>
 #include <string>
 #include <vector>
 
+#include "hexswarm/render/map_picture.h"
 #include "hexswarm/world/run_metrics.h"
 #include "hexswarm/world/simulation.h"
 
 namespace hexswarm::sweep {
 
-std::string MapJson(const Simulation& sim, const RunMetrics& m);
+// The last `length` positions of every drone.
+class PathHistory {
+ public:
+  explicit PathHistory(std::size_t length) : length_(length) {}
+  void Add(const std::vector<CellIndex>& positions);
+  const std::deque<std::vector<CellIndex>>& steps() const { return steps_; }
 
-// Writes the data next to the first output (<stem>.map.json) and draws every
-// output (.png or .svg). Throws Error (see RunPlotScript).
-void RenderMap(const Simulation& sim, const RunMetrics& m,
-               const std::vector<std::string>& outputs);
+ private:
+  std::size_t length_;
+  std::deque<std::vector<CellIndex>> steps_;
+};
+
+render::MapPicture PictureOf(const Simulation& sim, const RunMetrics& m,
+                             const PathHistory& history);
+
+// Draws every output (.png or .svg; anything else is refused before any is
+// written) and returns what was written, one "FILE (W x H px)" each.
+std::vector<std::string> RenderMap(const Simulation& sim, const RunMetrics& m,
+                                   const PathHistory& history,
+                                   const std::vector<std::string>& outputs);
+
+// Throws ConfigError for an output that is neither .png nor .svg.
+void CheckRenderOutputs(const std::vector<std::string>& outputs);
 
 }  // namespace hexswarm::sweep
 
