@@ -1,6 +1,16 @@
 #!/usr/bin/env python3
 """The paper's claims checked on a sweep's held-out environments: medians,
-inter-quartile ranges and paired Wilcoxon signed-rank tests (scipy).
+inter-quartile ranges and paired tests (scipy), Holm-corrected per family.
+
+Every comparison is paired by environment (seed). A run that hit the step
+limit has no true value: its steps and re-visits at the limit are lower
+bounds (right-censored). So a family's pairs are tested with the Wilcoxon
+signed-rank test only when every run in it finished; otherwise with a
+censoring-aware sign test (a pair counts only when its order is certain: both
+finished, or the finished run is below the other's bound), and the unfinished
+runs of each arm are reported as an outcome of their own. Each numbered claim
+is one family: its p values are Holm-adjusted together, and verdicts use the
+adjusted p.
 
 usage: sweep_stats.py SWEEP_DIR   (writes SWEEP_DIR/claims.md and claims.json)
 """
@@ -33,25 +43,81 @@ def summary(values):
             "iqr": float(q3 - q1), "std": float(v.std(ddof=1)) if v.size > 1 else 0.0}
 
 
-def paired(a_rows, b_rows, metric):
-    """a vs b, paired by environment (seed). 'verdict': a lower, b lower, or n.s."""
-    a, b = sd.by_seed(a_rows, metric), sd.by_seed(b_rows, metric)
-    seeds = sorted(set(a) & set(b))
-    x = np.array([a[s] for s in seeds], dtype=float)
-    y = np.array([b[s] for s in seeds], dtype=float)
-    out = {"a": summary(x), "b": summary(y), "pairs": len(seeds),
-           "a_lower_in": int((x < y).sum()), "p": None}
-    if len(seeds) and stats is not None and np.any(x != y):
-        out["p"] = float(stats.wilcoxon(x, y).pvalue)
-    elif len(seeds):
-        out["p"] = 1.0 if np.all(x == y) else None
-    d = np.median(x - y) if len(seeds) else 0.0
-    out["median_diff"] = float(d)
-    if out["p"] is not None and out["p"] < ALPHA:
-        out["verdict"] = "a lower" if d < 0 or (d == 0 and out["a_lower_in"] > len(seeds) / 2) else "b lower"
-    else:
-        out["verdict"] = "n.s."
+def holm(pvalues):
+    """Holm-Bonferroni adjusted p values, in the order given (None stays None)."""
+    order = sorted((p, i) for i, p in enumerate(pvalues) if p is not None)
+    out = [None] * len(pvalues)
+    m, running = len(order), 0.0
+    for rank, (p, i) in enumerate(order):
+        running = max(running, min(1.0, (m - rank) * p))
+        out[i] = running
     return out
+
+
+def certain_order(x, fx, y, fy):
+    """-1 when a is certainly lower, 1 when b is, 0 when tied or unknown. An
+    unfinished run's value is a lower bound of what it would have reached."""
+    if fx and fy:
+        return -1 if x < y else (1 if y < x else 0)
+    if fx and x < y:
+        return -1
+    if fy and y < x:
+        return 1
+    return 0
+
+
+def sign_test(a_lower, b_lower):
+    n = a_lower + b_lower
+    if n == 0 or stats is None:
+        return None if n else 1.0
+    return float(stats.binomtest(a_lower, n, 0.5).pvalue)
+
+
+def paired(a_rows, b_rows, metric):
+    """a vs b, paired by environment (seed). The primary test's raw p is
+    'p'; the verdict is set per family by decide() from the Holm-adjusted p."""
+    a = {r["seed"]: r for r in a_rows}
+    b = {r["seed"]: r for r in b_rows}
+    seeds = sorted(set(a) & set(b))
+    x = np.array([a[s][metric] for s in seeds], dtype=float)
+    y = np.array([b[s][metric] for s in seeds], dtype=float)
+    fx = np.array([a[s]["finished"] for s in seeds], dtype=bool)
+    fy = np.array([b[s]["finished"] for s in seeds], dtype=bool)
+    orders = [certain_order(x[i], fx[i], y[i], fy[i]) for i in range(len(seeds))]
+    both = fx & fy
+    out = {"a": summary(x), "b": summary(y), "pairs": len(seeds),
+           "a_lower_in": int((x < y).sum()),
+           "a_unfinished": int((~fx).sum()), "b_unfinished": int((~fy).sum()),
+           "both_finished": int(both.sum()),
+           "a_certainly_lower": orders.count(-1), "b_certainly_lower": orders.count(1),
+           "p_wilcoxon": None, "p_sign": None}
+    xb, yb = x[both], y[both]
+    if xb.size and stats is not None and np.any(xb != yb):
+        out["p_wilcoxon"] = float(stats.wilcoxon(xb, yb).pvalue)
+    elif xb.size:
+        out["p_wilcoxon"] = 1.0 if np.all(xb == yb) else None
+    out["p_sign"] = sign_test(out["a_certainly_lower"], out["b_certainly_lower"])
+    censored = out["a_unfinished"] + out["b_unfinished"] > 0
+    out["test"] = "sign (censored)" if censored else "Wilcoxon"
+    out["p"] = out["p_sign"] if censored else out["p_wilcoxon"]
+    out["median_diff"] = float(np.median(x - y)) if len(seeds) else 0.0
+    return out
+
+
+def decide(records):
+    """Holm-adjusts a family's primary p values and sets each verdict."""
+    for r, adjusted in zip(records, holm([r["p"] for r in records])):
+        r["p_holm"] = adjusted
+        if adjusted is None or adjusted >= ALPHA:
+            r["verdict"] = "n.s."
+        elif r["test"] == "Wilcoxon":
+            d = r["median_diff"]
+            a_lower = d < 0 or (d == 0 and r["a_lower_in"] > r["pairs"] / 2)
+            r["verdict"] = "a lower" if a_lower else "b lower"
+        else:
+            r["verdict"] = ("a lower" if r["a_certainly_lower"] > r["b_certainly_lower"]
+                            else "b lower")
+    return records
 
 
 def fmt(s):
@@ -65,22 +131,28 @@ def fmt_p(p):
 
 
 def table(title, claim_a, claim_b, rows_of, groups, metric, expect="a lower", header="group"):
-    """rows_of(alg, group) -> held-out rows. Returns (markdown, records, tally)."""
+    """rows_of(alg, group) -> held-out rows. One family: Holm over its rows.
+    Returns (markdown, records, tally)."""
     lines = [f"#### {title}", "",
              f"| {header} | {claim_a} median [IQR] | {claim_b} median [IQR] | {claim_a} lower in | "
-             f"Wilcoxon p | agrees |", "|---|---|---|---|---|---|"]
-    recs, tally = [], {"agree": 0, "disagree": 0, "n.s.": 0}
+             f"unfinished ({claim_a} / {claim_b}) | test | p | Holm p | agrees |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    recs = []
     for g in groups:
         r = paired(rows_of(claim_a, g), rows_of(claim_b, g), metric)
-        if not r["pairs"]:
-            continue
+        if r["pairs"]:
+            recs.append({"group": str(g), "a": claim_a, "b": claim_b, **r})
+    tally = {"agree": 0, "disagree": 0, "n.s.": 0}
+    for r in decide(recs):
         verdict = ("yes" if r["verdict"] == expect else "n.s." if r["verdict"] == "n.s." else "**no**")
         tally["agree" if verdict == "yes" else "n.s." if verdict == "n.s." else "disagree"] += 1
-        lines.append(f"| {g} | {fmt(r['a'])} | {fmt(r['b'])} | {r['a_lower_in']}/{r['pairs']} | "
-                     f"{fmt_p(r['p'])} | {verdict} |")
-        recs.append({"group": str(g), "a": claim_a, "b": claim_b, **r})
+        lower = (f"{r['a_lower_in']}/{r['pairs']}" if r["test"] == "Wilcoxon" else
+                 f"{r['a_certainly_lower']}-{r['b_certainly_lower']} certain")
+        lines.append(f"| {r['group']} | {fmt(r['a'])} | {fmt(r['b'])} | {lower} | "
+                     f"{r['a_unfinished']} / {r['b_unfinished']} | {r['test']} | "
+                     f"{fmt_p(r['p'])} | {fmt_p(r['p_holm'])} | {verdict} |")
     lines += ["", f"Tally: {tally['agree']} agree, {tally['disagree']} disagree, "
-              f"{tally['n.s.']} not significant (p >= {ALPHA}).", ""]
+              f"{tally['n.s.']} not significant (Holm-adjusted p >= {ALPHA}).", ""]
     return "\n".join(lines), recs, tally
 
 
@@ -94,12 +166,16 @@ def variance_table(rows_of, groups, header):
         b = [r[sd.REEXPLORED] for r in rows_of("pso", g)]
         if not a or not b:
             continue
-        sa, sb = summary(a), summary(b)
         p = float(stats.levene(a, b, center="median").pvalue) if stats is not None else None
+        recs.append({"group": str(g), "whrnn": summary(a), "pso": summary(b), "p": p})
+    for r, adjusted in zip(recs, holm([r["p"] for r in recs])):
+        r["p_holm"] = adjusted
+        sa, sb = r["whrnn"], r["pso"]
         who = "whrnn-src" if sa["std"] < sb["std"] else "pso"
-        lines.append(f"| {g} | {sa['iqr']:.3f} | {sb['iqr']:.3f} | {sa['std']:.3f} | {sb['std']:.3f} | "
-                     f"{fmt_p(p)} | {who}{'' if p is not None and p < ALPHA else ' (n.s.)'} |")
-        recs.append({"group": str(g), "whrnn": sa, "pso": sb, "p": p})
+        significant = adjusted is not None and adjusted < ALPHA
+        lines.append(f"| {r['group']} | {sa['iqr']:.3f} | {sb['iqr']:.3f} | {sa['std']:.3f} | "
+                     f"{sb['std']:.3f} | {fmt_p(r['p'])} (Holm {fmt_p(adjusted)}) | "
+                     f"{who}{'' if significant else ' (n.s.)'} |")
     return "\n".join(lines + [""]), recs
 
 
@@ -126,8 +202,13 @@ def main(argv):
     d50, grids = sd.grid_study(rows)
     out = [f"# Claims checked on `{sweep_dir}`", "",
            "Average re-explored cells = redundant_visits / free_cells (re-visits per free cell). "
-           "Held-out environments only; every comparison is paired by environment (seed) and "
-           "tested with the Wilcoxon signed-rank test (two-sided). Cells: median [Q1, Q3].", ""]
+           "Held-out environments only; every comparison is paired by environment (seed). "
+           "When every run of a comparison finished: Wilcoxon signed-rank test (two-sided). "
+           "When some hit the step limit: their values are lower bounds, so a censoring-aware "
+           "sign test over the pairs whose order is certain (the 'certain' counts), and the "
+           "unfinished runs per arm are given. Each numbered claim is one family; its p values "
+           "are Holm-adjusted together and the verdict uses the adjusted p. Cells: median "
+           "[Q1, Q3].", ""]
     record = {}
 
     def on_grid(phase):
