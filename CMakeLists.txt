@@ -22,7 +22,11 @@ find_package(fmt REQUIRED)
 # The DDS vendors are optional; see cmake/HexswarmDds.cmake.
 include(cmake/HexswarmDds.cmake)
 
+# Lowest first: the agent's core and transports, the scenario and the
+# programs' entry seam both binaries stand on, then the world.
 add_subdirectory(drone_agent)
+add_subdirectory(scenario)
+add_subdirectory(app)
 add_subdirectory(ground_world)
 
 if(HEXSWARM_BUILD_TESTS)

@@ -51,5 +51,5 @@ target_link_libraries(hexswarm_agent_node
 # One drone as its own process, the vendor chosen at run time.
 add_executable(drone_agent src/agent_main.cc)
 target_link_libraries(drone_agent PRIVATE
-  hexswarm::agent_node hexswarm::transport_dds hexswarm::scenario_flags CLI11::CLI11
+  hexswarm::agent_node hexswarm::transport_dds hexswarm::scenario_flags hexswarm::app CLI11::CLI11
   hexswarm::warnings)

@@ -1,4 +1,4 @@
-#include "cli_main.h"
+#include "hexswarm/app/cli_main.h"
 
 #include <iostream>
 

@@ -22,8 +22,8 @@
 #include "hexswarm/node/agent_node.h"
 #include "hexswarm/node/run_config.h"
 #include "hexswarm/transport/transport_factory.h"
-#include "cli_main.h"
-#include "scenario_flags.h"
+#include "hexswarm/app/cli_main.h"
+#include "hexswarm/scenario/scenario_flags.h"
 
 namespace {
 
@@ -36,7 +36,7 @@ void OnSignal(int signo) {
 }
 
 struct AgentFlags {
-  hexswarm::cli::ScenarioFlags scenario;
+  hexswarm::ScenarioFlags scenario;
   std::string dds;
   std::vector<int> ids;  // one drone per id, each in its own thread
   std::string mode = "lockstep";
@@ -76,7 +76,7 @@ int RunOne(const AgentFlags& flags, const hexswarm::Scenario& scenario, const he
 }
 
 int RunAgent(const AgentFlags& flags) {
-  const hexswarm::Scenario scenario = hexswarm::cli::LoadFromFlags(flags.scenario);
+  const hexswarm::Scenario scenario = hexswarm::LoadFromFlags(flags.scenario);
   for (std::size_t i = 0; i < flags.ids.size(); ++i) {
     const int id = flags.ids[i];
     if (id < 0 || id >= scenario.drones) {
@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
   app.add_flag("--verbose", flags.verbose, "print the drop counts at the end");
   app.add_flag("--rejoin", flags.rejoin,
                "restarted agent: get the map back from the peers (resync) and number messages after the step");
-  hexswarm::cli::AddScenarioFlags(&app, &flags.scenario);
+  hexswarm::AddScenarioFlags(&app, &flags.scenario);
   return hexswarm::cli::ParseAndRun("drone_agent", &app, argc, argv, [&] {
     std::signal(SIGTERM, OnSignal);
     std::signal(SIGINT, OnSignal);

@@ -1,4 +1,4 @@
-#include "hexswarm/world/scenario.h"
+#include "hexswarm/scenario/scenario.h"
 
 #include <algorithm>
 

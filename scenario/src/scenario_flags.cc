@@ -1,11 +1,11 @@
-#include "scenario_flags.h"
+#include "hexswarm/scenario/scenario_flags.h"
 
 #include <utility>
 
 #include "hexswarm/core/errors.h"
-#include "hexswarm/world/scenario_loader.h"
+#include "hexswarm/scenario/scenario_loader.h"
 
-namespace hexswarm::cli {
+namespace hexswarm {
 namespace {
 
 struct Flag {
@@ -59,4 +59,4 @@ Scenario LoadFromFlags(const ScenarioFlags& flags) {
   return LoadScenario(flags.config, overrides);
 }
 
-}  // namespace hexswarm::cli
+}  // namespace hexswarm

@@ -1,4 +1,4 @@
-#include "hexswarm/world/scenario_loader.h"
+#include "hexswarm/scenario/scenario_loader.h"
 
 #include <cmath>
 #include <fstream>

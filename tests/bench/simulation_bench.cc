@@ -2,7 +2,7 @@
 // drone-steps per second. Run: ./build/tests/bench/hexswarm_bench
 #include <benchmark/benchmark.h>
 
-#include "hexswarm/world/simulation.h"
+#include "hexswarm/sim/simulation.h"
 
 namespace hexswarm {
 namespace {

@@ -1,5 +1,5 @@
 // The drill format: what is accepted, what is refused and how.
-#include "drill/drill_spec.h"
+#include "hexswarm/drill/drill_spec.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // The commands each fault runs on each host, and the RTPS port ranges.
-#include "drill/fault_commands.h"
+#include "hexswarm/drill/fault_commands.h"
 
 #include <gtest/gtest.h>
 
-#include "drill/rtps_ports.h"
+#include "hexswarm/drill/rtps_ports.h"
 
 namespace hexswarm::drill {
 namespace {

@@ -1,5 +1,5 @@
 // Loss and recovery from probe records, on hand-made records.
-#include "drill/probe_analysis.h"
+#include "hexswarm/drill/probe_analysis.h"
 
 #include <gtest/gtest.h>
 

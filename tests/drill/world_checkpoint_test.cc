@@ -1,6 +1,6 @@
 // A world checkpoint restores the run exactly: positions, visit counts,
 // path lengths, the step and the trajectory hash; a bad file is refused.
-#include "dds_world/world_checkpoint.h"
+#include "hexswarm/world/world_checkpoint.h"
 
 #include <gtest/gtest.h>
 

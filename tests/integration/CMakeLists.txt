@@ -4,7 +4,7 @@ add_executable(hexswarm_integration_tests
 )
 target_include_directories(hexswarm_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(hexswarm_integration_tests PRIVATE
-  hexswarm::sim hexswarm::config GTest::gtest_main hexswarm::warnings)
+  hexswarm::sim hexswarm::scenario GTest::gtest_main hexswarm::warnings)
 gtest_discover_tests(hexswarm_integration_tests PROPERTIES LABELS integration)
 
 add_executable(hexswarm_cli_tests cli_test.cc)

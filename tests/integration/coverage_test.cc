@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "hexswarm/core/rng.h"
-#include "hexswarm/world/scenario_loader.h"
-#include "hexswarm/world/simulation.h"
+#include "hexswarm/scenario/scenario_loader.h"
+#include "hexswarm/sim/simulation.h"
 #include "support/ascii_world.h"
 
 namespace hexswarm {

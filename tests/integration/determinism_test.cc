@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "hexswarm/world/metrics_report.h"
-#include "hexswarm/world/simulation.h"
+#include "hexswarm/sim/simulation.h"
 
 namespace hexswarm {
 namespace {

@@ -23,7 +23,7 @@ if(HEXSWARM_WITH_FASTDDS AND HEXSWARM_WITH_CYCLONEDDS)
     HEXSWARM_GROUND_WORLD="$<TARGET_FILE:ground_world>"
     HEXSWARM_DRONE_AGENT="$<TARGET_FILE:drone_agent>")
   target_link_libraries(launch_test PRIVATE
-    hexswarm::sim hexswarm::config hexswarm_launch_test_support nlohmann_json::nlohmann_json
+    hexswarm::sim hexswarm::scenario hexswarm_launch_test_support nlohmann_json::nlohmann_json
     GTest::gtest_main hexswarm::warnings)
   add_dependencies(launch_test ground_world drone_agent)
   foreach(_case fastdds cyclonedds mixed cyclonedds_grouped mixed_grouped)
@@ -40,7 +40,7 @@ if(HEXSWARM_WITH_FASTDDS AND HEXSWARM_WITH_CYCLONEDDS)
     HEXSWARM_DRONE_AGENT="$<TARGET_FILE:drone_agent>"
     HEXSWARM_TEST_QOS_DIR="${HEXSWARM_QOS_DIR}")
   target_link_libraries(rogue_test PRIVATE
-    hexswarm::sim hexswarm::config hexswarm::agent_node hexswarm::transport_dds
+    hexswarm::sim hexswarm::scenario hexswarm::agent_node hexswarm::transport_dds
     hexswarm_launch_test_support nlohmann_json::nlohmann_json GTest::gtest_main
     hexswarm::warnings)
   add_dependencies(rogue_test ground_world drone_agent)

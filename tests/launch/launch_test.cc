@@ -13,8 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "hexswarm/world/metrics_report.h"
-#include "hexswarm/world/scenario_loader.h"
-#include "hexswarm/world/simulation.h"
+#include "hexswarm/scenario/scenario_loader.h"
+#include "hexswarm/sim/simulation.h"
 #include "launch_support.h"
 
 namespace hexswarm::testing {

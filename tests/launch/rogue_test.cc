@@ -23,8 +23,8 @@
 #include "hexswarm/node/run_config.h"
 #include "hexswarm/transport/transport_factory.h"
 #include "hexswarm/world/metrics_report.h"
-#include "hexswarm/world/scenario_loader.h"
-#include "hexswarm/world/simulation.h"
+#include "hexswarm/scenario/scenario_loader.h"
+#include "hexswarm/sim/simulation.h"
 #include "launch_support.h"
 
 namespace hexswarm::testing {

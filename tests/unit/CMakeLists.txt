@@ -11,5 +11,5 @@ add_executable(hexswarm_unit_tests
 )
 target_include_directories(hexswarm_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(hexswarm_unit_tests PRIVATE
-  hexswarm::sim hexswarm::config GTest::gtest_main hexswarm::warnings)
+  hexswarm::sim hexswarm::scenario GTest::gtest_main hexswarm::warnings)
 gtest_discover_tests(hexswarm_unit_tests PROPERTIES LABELS unit)

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "hexswarm/world/simulation.h"
+#include "hexswarm/sim/simulation.h"
 #include "support/ascii_world.h"
 
 namespace hexswarm {

@@ -1,11 +1,11 @@
-#include "hexswarm/world/scenario_loader.h"
+#include "hexswarm/scenario/scenario_loader.h"
 
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "hexswarm/core/errors.h"
-#include "hexswarm/world/simulation.h"
+#include "hexswarm/sim/simulation.h"
 
 namespace hexswarm {
 namespace {

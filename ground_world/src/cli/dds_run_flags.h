@@ -8,7 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "dds_world/world_node.h"
+#include "hexswarm/dds_world/world_node.h"
 #include "hexswarm/node/run_config.h"
 #include "hexswarm/world/run_metrics.h"
 

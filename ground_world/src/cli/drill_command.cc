@@ -7,10 +7,10 @@
 #include <memory>
 #include <string>
 
-#include "drill/drill_paths.h"
-#include "drill/drill_report.h"
-#include "drill/drill_runner.h"
-#include "drill/drill_spec.h"
+#include "hexswarm/drill/drill_paths.h"
+#include "hexswarm/drill/drill_report.h"
+#include "hexswarm/drill/drill_runner.h"
+#include "hexswarm/drill/drill_spec.h"
 #include "hexswarm/core/errors.h"
 
 namespace hexswarm::cli {

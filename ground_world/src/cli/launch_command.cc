@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "dds_run_flags.h"
-#include "dds_world/agent_processes.h"
-#include "dds_world/world_node.h"
+#include "hexswarm/dds_world/agent_processes.h"
+#include "hexswarm/dds_world/world_node.h"
 #include "hexswarm/core/errors.h"
 #include "hexswarm/transport/transport_factory.h"
-#include "scenario_flags.h"
+#include "hexswarm/scenario/scenario_flags.h"
 
 namespace hexswarm::cli {
 namespace {

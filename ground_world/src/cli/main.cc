@@ -5,7 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli_main.h"
+#include "hexswarm/app/cli_main.h"
 #include "command.h"
 #include "drill_command.h"
 #include "launch_command.h"

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "hexswarm/core/errors.h"
-#include "sweep/python_plots.h"
-#include "sweep/sweep_store.h"
+#include "hexswarm/sweep/python_plots.h"
+#include "hexswarm/sweep/sweep_store.h"
 
 namespace hexswarm::cli {
 

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "hexswarm/world/metrics_report.h"
-#include "hexswarm/world/simulation.h"
-#include "scenario_flags.h"
-#include "sweep/map_render.h"
+#include "hexswarm/sim/simulation.h"
+#include "hexswarm/scenario/scenario_flags.h"
+#include "hexswarm/sweep/map_render.h"
 
 namespace hexswarm::cli {
 namespace {

@@ -5,9 +5,9 @@
 #include <string>
 
 #include "hexswarm/core/errors.h"
-#include "sweep/python_plots.h"
-#include "sweep/stop_signal.h"
-#include "sweep/sweep_runner.h"
+#include "hexswarm/sweep/python_plots.h"
+#include "hexswarm/sweep/stop_signal.h"
+#include "hexswarm/sweep/sweep_runner.h"
 
 namespace hexswarm::cli {
 namespace {

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "hexswarm/core/errors.h"
-#include "sweep/python_plots.h"
-#include "sweep/sweep_plan.h"
-#include "sweep/sweep_store.h"
+#include "hexswarm/sweep/python_plots.h"
+#include "hexswarm/sweep/sweep_plan.h"
+#include "hexswarm/sweep/sweep_store.h"
 
 namespace hexswarm::cli {
 namespace {

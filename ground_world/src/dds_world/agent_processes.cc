@@ -1,4 +1,4 @@
-#include "dds_world/agent_processes.h"
+#include "hexswarm/dds_world/agent_processes.h"
 
 #include <signal.h>
 #include <sys/prctl.h>

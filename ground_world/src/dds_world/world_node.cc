@@ -1,13 +1,13 @@
-#include "dds_world/world_node.h"
+#include "hexswarm/dds_world/world_node.h"
 
 #include <algorithm>
 #include <fstream>
 #include <string>
 #include <thread>
 
-#include "dds_world/world_checkpoint.h"
+#include "hexswarm/world/world_checkpoint.h"
 #include "hexswarm/core/errors.h"
-#include "hexswarm/world/scenario.h"
+#include "hexswarm/scenario/scenario.h"
 
 namespace hexswarm {
 namespace {

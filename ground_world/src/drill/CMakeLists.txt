@@ -14,7 +14,7 @@ add_library(hexswarm_drill
 )
 add_library(hexswarm::drill ALIAS hexswarm_drill)
 target_include_directories(hexswarm_drill PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
+  $<BUILD_INTERFACE:${HEXSWARM_GROUND_WORLD_INCLUDE}>)
 target_link_libraries(hexswarm_drill
   PUBLIC hexswarm::core nlohmann_json::nlohmann_json
   PRIVATE hexswarm::qos yaml-cpp fmt::fmt hexswarm::warnings)
@@ -28,8 +28,3 @@ set_property(SOURCE drill_paths.cc APPEND PROPERTY COMPILE_DEFINITIONS
   HEXSWARM_DRILL_SOURCE_DIR="${_hexswarm_source_dir}"
   HEXSWARM_DRILL_PROBE_PATH="$<TARGET_FILE:hexswarm_drill_probe>"
   HEXSWARM_DRILL_AGENT_PATH="$<TARGET_FILE:drone_agent>")
-
-# `ground_world drill`: the command's file and this library join the
-# executable defined in ground_world/CMakeLists.txt.
-target_sources(ground_world PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli/drill_command.cc)
-target_link_libraries(ground_world PRIVATE hexswarm::drill)

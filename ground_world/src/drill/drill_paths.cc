@@ -1,4 +1,4 @@
-#include "drill_paths.h"
+#include "hexswarm/drill/drill_paths.h"
 
 namespace hexswarm::drill {
 

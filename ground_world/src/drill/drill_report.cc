@@ -1,4 +1,4 @@
-#include "drill_report.h"
+#include "hexswarm/drill/drill_report.h"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "drill_runner.h"
+#include "hexswarm/drill/drill_runner.h"
 
 #include <signal.h>
 #include <sys/stat.h>
@@ -12,10 +12,10 @@
 #include <sstream>
 
 #include "child_process.h"
-#include "fault_commands.h"
+#include "hexswarm/drill/fault_commands.h"
 #include "hexswarm/transport/qos_loader.h"
 #include "host_tool.h"
-#include "rtps_ports.h"
+#include "hexswarm/drill/rtps_ports.h"
 
 namespace hexswarm::drill {
 namespace {

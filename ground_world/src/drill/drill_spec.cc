@@ -1,4 +1,4 @@
-#include "drill_spec.h"
+#include "hexswarm/drill/drill_spec.h"
 
 #include <algorithm>
 #include <fstream>

@@ -1,9 +1,9 @@
-#include "fault_commands.h"
+#include "hexswarm/drill/fault_commands.h"
 
 #include <algorithm>
 #include <set>
 
-#include "rtps_ports.h"
+#include "hexswarm/drill/rtps_ports.h"
 
 namespace hexswarm::drill {
 namespace {

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "fault_commands.h"
+#include "hexswarm/drill/fault_commands.h"
 
 namespace hexswarm::drill {
 

@@ -1,4 +1,4 @@
-#include "probe_analysis.h"
+#include "hexswarm/drill/probe_analysis.h"
 
 #include <algorithm>
 #include <set>

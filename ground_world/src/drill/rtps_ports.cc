@@ -1,4 +1,4 @@
-#include "rtps_ports.h"
+#include "hexswarm/drill/rtps_ports.h"
 
 #include "hexswarm/core/errors.h"
 

@@ -1,4 +1,4 @@
-#include "hexswarm/world/simulation.h"
+#include "hexswarm/sim/simulation.h"
 
 namespace hexswarm {
 

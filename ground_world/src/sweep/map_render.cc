@@ -1,4 +1,4 @@
-#include "sweep/map_render.h"
+#include "hexswarm/sweep/map_render.h"
 
 #include <filesystem>
 #include <fstream>
@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hexswarm/core/errors.h"
-#include "sweep/python_plots.h"
+#include "hexswarm/sweep/python_plots.h"
 
 namespace hexswarm::sweep {
 

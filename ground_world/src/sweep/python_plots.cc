@@ -1,4 +1,4 @@
-#include "sweep/python_plots.h"
+#include "hexswarm/sweep/python_plots.h"
 
 #include <fcntl.h>
 #include <sys/wait.h>

@@ -1,4 +1,4 @@
-#include "sweep/stop_signal.h"
+#include "hexswarm/sweep/stop_signal.h"
 
 #include <pthread.h>
 

@@ -1,4 +1,4 @@
-#include "sweep/sweep_plan.h"
+#include "hexswarm/sweep/sweep_plan.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "hexswarm/core/errors.h"
-#include "hexswarm/world/scenario_loader.h"
+#include "hexswarm/scenario/scenario_loader.h"
 
 namespace hexswarm::sweep {
 namespace {

@@ -1,4 +1,4 @@
-#include "sweep/sweep_preset.h"
+#include "hexswarm/sweep/sweep_preset.h"
 
 #include <sstream>
 

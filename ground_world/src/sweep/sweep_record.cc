@@ -1,4 +1,4 @@
-#include "sweep/sweep_record.h"
+#include "hexswarm/sweep/sweep_record.h"
 
 #include <cstdio>
 #include <sstream>

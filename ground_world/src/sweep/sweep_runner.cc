@@ -1,4 +1,4 @@
-#include "sweep/sweep_runner.h"
+#include "hexswarm/sweep/sweep_runner.h"
 
 #include <unistd.h>
 
@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "hexswarm/core/errors.h"
-#include "hexswarm/world/simulation.h"
-#include "sweep/progress.h"
-#include "sweep/sweep_store.h"
+#include "hexswarm/sim/simulation.h"
+#include "progress.h"
+#include "hexswarm/sweep/sweep_store.h"
 
 namespace hexswarm::sweep {
 namespace {

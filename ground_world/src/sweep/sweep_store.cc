@@ -1,4 +1,4 @@
-#include "sweep/sweep_store.h"
+#include "hexswarm/sweep/sweep_store.h"
 
 #include <algorithm>
 #include <cstdio>

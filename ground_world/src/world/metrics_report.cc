@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "hexswarm/world/scenario_loader.h"
+#include "hexswarm/scenario/scenario_loader.h"
 
 namespace hexswarm {
 

@@ -1,4 +1,4 @@
-#include "dds_world/world_checkpoint.h"
+#include "hexswarm/world/world_checkpoint.h"
 
 #include <cstdio>
 #include <fstream>

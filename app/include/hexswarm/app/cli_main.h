@@ -2,8 +2,8 @@
 // code, shared by ground_world and drone_agent: 0 (or CLI11's help exit) on
 // success, 2 for a bad command line or a ConfigError (the key, the value and
 // what is allowed are printed), 1 for any other hexswarm::Error.
-#ifndef HEXSWARM_GROUND_WORLD_CLI_CLI_MAIN_H_
-#define HEXSWARM_GROUND_WORLD_CLI_CLI_MAIN_H_
+#ifndef HEXSWARM_APP_CLI_MAIN_H_
+#define HEXSWARM_APP_CLI_MAIN_H_
 
 #include <functional>
 
@@ -17,4 +17,4 @@ int ParseAndRun(const char* program, CLI::App* app, int argc, char** argv,
 
 }  // namespace hexswarm::cli
 
-#endif  // HEXSWARM_GROUND_WORLD_CLI_CLI_MAIN_H_
+#endif  // HEXSWARM_APP_CLI_MAIN_H_

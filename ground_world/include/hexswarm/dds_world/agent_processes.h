@@ -2,8 +2,8 @@
 // in one process group of its own, dies with the launcher (PR_SET_PDEATHSIG),
 // and Shutdown() -- also run by the destructor -- sends SIGTERM, then SIGKILL
 // after a grace period, and reaps every child.
-#ifndef HEXSWARM_GROUND_WORLD_DDS_WORLD_AGENT_PROCESSES_H_
-#define HEXSWARM_GROUND_WORLD_DDS_WORLD_AGENT_PROCESSES_H_
+#ifndef HEXSWARM_DDS_WORLD_AGENT_PROCESSES_H_
+#define HEXSWARM_DDS_WORLD_AGENT_PROCESSES_H_
 
 #include <sys/types.h>
 
@@ -53,4 +53,4 @@ long ResidentKb(pid_t pid);
 
 }  // namespace hexswarm
 
-#endif  // HEXSWARM_GROUND_WORLD_DDS_WORLD_AGENT_PROCESSES_H_
+#endif  // HEXSWARM_DDS_WORLD_AGENT_PROCESSES_H_

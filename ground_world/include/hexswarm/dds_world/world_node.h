@@ -8,8 +8,8 @@
 // period counts as "stay". Metrics: Summarize() plus the traffic the agents
 // report (counts, WireSize bytes, refused messages), as the Simulation counts
 // them, so that both print the same JSON.
-#ifndef HEXSWARM_GROUND_WORLD_DDS_WORLD_WORLD_NODE_H_
-#define HEXSWARM_GROUND_WORLD_DDS_WORLD_WORLD_NODE_H_
+#ifndef HEXSWARM_DDS_WORLD_WORLD_NODE_H_
+#define HEXSWARM_DDS_WORLD_WORLD_NODE_H_
 
 #include <chrono>
 #include <cstdint>
@@ -88,4 +88,4 @@ class WorldNode {
 
 }  // namespace hexswarm
 
-#endif  // HEXSWARM_GROUND_WORLD_DDS_WORLD_WORLD_NODE_H_
+#endif  // HEXSWARM_DDS_WORLD_WORLD_NODE_H_

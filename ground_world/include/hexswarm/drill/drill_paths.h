@@ -1,7 +1,7 @@
 // Where the drill runner finds its tools by default: the source tree and the
 // build tree it was built from (flags override each).
-#ifndef HEXSWARM_GROUND_WORLD_DRILL_DRILL_PATHS_H_
-#define HEXSWARM_GROUND_WORLD_DRILL_DRILL_PATHS_H_
+#ifndef HEXSWARM_DRILL_DRILL_PATHS_H_
+#define HEXSWARM_DRILL_DRILL_PATHS_H_
 
 #include <string>
 
@@ -19,4 +19,4 @@ DrillPaths DefaultDrillPaths();
 
 }  // namespace hexswarm::drill
 
-#endif  // HEXSWARM_GROUND_WORLD_DRILL_DRILL_PATHS_H_
+#endif  // HEXSWARM_DRILL_DRILL_PATHS_H_

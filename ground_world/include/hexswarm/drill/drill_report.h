@@ -1,12 +1,12 @@
 // A drill's result as JSON and as a table.
-#ifndef HEXSWARM_GROUND_WORLD_DRILL_DRILL_REPORT_H_
-#define HEXSWARM_GROUND_WORLD_DRILL_DRILL_REPORT_H_
+#ifndef HEXSWARM_DRILL_DRILL_REPORT_H_
+#define HEXSWARM_DRILL_DRILL_REPORT_H_
 
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include "drill_runner.h"
+#include "hexswarm/drill/drill_runner.h"
 
 namespace hexswarm::drill {
 
@@ -15,4 +15,4 @@ std::string ResultTable(const DrillResult& result);
 
 }  // namespace hexswarm::drill
 
-#endif  // HEXSWARM_GROUND_WORLD_DRILL_DRILL_REPORT_H_
+#endif  // HEXSWARM_DRILL_DRILL_REPORT_H_

@@ -3,8 +3,8 @@
 // fault timeline, and ALWAYS undoes every fault and tears the hosts down, on
 // success, on error and on SIGINT/SIGTERM/SIGHUP (blocked while it runs and
 // taken synchronously, so no handler and no global state).
-#ifndef HEXSWARM_GROUND_WORLD_DRILL_DRILL_RUNNER_H_
-#define HEXSWARM_GROUND_WORLD_DRILL_DRILL_RUNNER_H_
+#ifndef HEXSWARM_DRILL_DRILL_RUNNER_H_
+#define HEXSWARM_DRILL_DRILL_RUNNER_H_
 
 #include <cstdint>
 #include <map>
@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "drill_spec.h"
-#include "probe_analysis.h"
+#include "hexswarm/drill/drill_spec.h"
+#include "hexswarm/drill/probe_analysis.h"
 
 namespace hexswarm::drill {
 
@@ -79,4 +79,4 @@ std::string AgentVendor(const std::string& dds, int agent);
 
 }  // namespace hexswarm::drill
 
-#endif  // HEXSWARM_GROUND_WORLD_DRILL_DRILL_RUNNER_H_
+#endif  // HEXSWARM_DRILL_DRILL_RUNNER_H_

@@ -3,8 +3,8 @@
 // the YAML files of deploy/drills/ (see docs/DRILLS.md for the format).
 // Faults the kernel cannot produce (no netem: delay, jitter, reordering,
 // duplication, corruption) are refused with RefusedFaultError, never skipped.
-#ifndef HEXSWARM_GROUND_WORLD_DRILL_DRILL_SPEC_H_
-#define HEXSWARM_GROUND_WORLD_DRILL_DRILL_SPEC_H_
+#ifndef HEXSWARM_DRILL_DRILL_SPEC_H_
+#define HEXSWARM_DRILL_DRILL_SPEC_H_
 
 #include <map>
 #include <string>
@@ -72,4 +72,4 @@ DrillSpec LoadDrill(const std::string& path);
 
 }  // namespace hexswarm::drill
 
-#endif  // HEXSWARM_GROUND_WORLD_DRILL_DRILL_SPEC_H_
+#endif  // HEXSWARM_DRILL_DRILL_SPEC_H_

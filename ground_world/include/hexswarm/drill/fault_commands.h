@@ -8,13 +8,13 @@
 // cut). A cut domain drops that domain's RTPS port range both ways. Rate caps
 // the host's egress with tc tbf. Every nft fault lives in its own table
 // (hexswarm_drill_<index>), so undoing it is deleting that table.
-#ifndef HEXSWARM_GROUND_WORLD_DRILL_FAULT_COMMANDS_H_
-#define HEXSWARM_GROUND_WORLD_DRILL_FAULT_COMMANDS_H_
+#ifndef HEXSWARM_DRILL_FAULT_COMMANDS_H_
+#define HEXSWARM_DRILL_FAULT_COMMANDS_H_
 
 #include <string>
 #include <vector>
 
-#include "drill_spec.h"
+#include "hexswarm/drill/drill_spec.h"
 #include "hexswarm/transport/qos_profile.h"
 
 namespace hexswarm::drill {
@@ -59,4 +59,4 @@ HostCommand BurstyStateCommand(const Fault& fault, int index, const std::string&
 
 }  // namespace hexswarm::drill
 
-#endif  // HEXSWARM_GROUND_WORLD_DRILL_FAULT_COMMANDS_H_
+#endif  // HEXSWARM_DRILL_FAULT_COMMANDS_H_

@@ -3,8 +3,8 @@
 // the receiver ran, after a warm-up for discovery at both ends) and which did;
 // and, for a heal at time H, how long until every receiver heard every sender
 // again with a message sent after H. Pure; unit-tested.
-#ifndef HEXSWARM_GROUND_WORLD_DRILL_PROBE_ANALYSIS_H_
-#define HEXSWARM_GROUND_WORLD_DRILL_PROBE_ANALYSIS_H_
+#ifndef HEXSWARM_DRILL_PROBE_ANALYSIS_H_
+#define HEXSWARM_DRILL_PROBE_ANALYSIS_H_
 
 #include <cstdint>
 #include <map>
@@ -53,4 +53,4 @@ ProbeIncarnation ParseProbeOutput(const std::string& json_text);
 
 }  // namespace hexswarm::drill
 
-#endif  // HEXSWARM_GROUND_WORLD_DRILL_PROBE_ANALYSIS_H_
+#endif  // HEXSWARM_DRILL_PROBE_ANALYSIS_H_

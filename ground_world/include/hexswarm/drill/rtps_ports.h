@@ -7,8 +7,8 @@
 // host), so a drill cuts one domain by that range. Senders use ephemeral
 // source ports (32768-60999 here): domain ids must stay below 101 so that a
 // domain's range never overlaps them (DomainPorts refuses more).
-#ifndef HEXSWARM_GROUND_WORLD_DRILL_RTPS_PORTS_H_
-#define HEXSWARM_GROUND_WORLD_DRILL_RTPS_PORTS_H_
+#ifndef HEXSWARM_DRILL_RTPS_PORTS_H_
+#define HEXSWARM_DRILL_RTPS_PORTS_H_
 
 #include <string>
 
@@ -35,4 +35,4 @@ int UserUnicastPort(int domain, int participant);
 
 }  // namespace hexswarm::drill
 
-#endif  // HEXSWARM_GROUND_WORLD_DRILL_RTPS_PORTS_H_
+#endif  // HEXSWARM_DRILL_RTPS_PORTS_H_

@@ -1,7 +1,7 @@
 // The in-process simulation: a World, its WorldRun, one DroneAgent per drone
 // and the in-process transport, stepped in lockstep on one thread.
-#ifndef HEXSWARM_WORLD_SIMULATION_H_
-#define HEXSWARM_WORLD_SIMULATION_H_
+#ifndef HEXSWARM_SIM_SIMULATION_H_
+#define HEXSWARM_SIM_SIMULATION_H_
 
 #include <functional>
 #include <memory>
@@ -62,4 +62,4 @@ class Simulation {
 
 }  // namespace hexswarm
 
-#endif  // HEXSWARM_WORLD_SIMULATION_H_
+#endif  // HEXSWARM_SIM_SIMULATION_H_

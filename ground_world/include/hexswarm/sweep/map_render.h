@@ -1,14 +1,14 @@
 // A run's map as data for ground_world/plots/render_map.py (the paper's
 // Figs. 5 and 6): the grid, obstacles, every cell's visit count, subareas and
 // where the drones are.
-#ifndef HEXSWARM_GROUND_WORLD_SWEEP_MAP_RENDER_H_
-#define HEXSWARM_GROUND_WORLD_SWEEP_MAP_RENDER_H_
+#ifndef HEXSWARM_SWEEP_MAP_RENDER_H_
+#define HEXSWARM_SWEEP_MAP_RENDER_H_
 
 #include <string>
 #include <vector>
 
 #include "hexswarm/world/run_metrics.h"
-#include "hexswarm/world/simulation.h"
+#include "hexswarm/sim/simulation.h"
 
 namespace hexswarm::sweep {
 
@@ -21,4 +21,4 @@ void RenderMap(const Simulation& sim, const RunMetrics& m,
 
 }  // namespace hexswarm::sweep
 
-#endif  // HEXSWARM_GROUND_WORLD_SWEEP_MAP_RENDER_H_
+#endif  // HEXSWARM_SWEEP_MAP_RENDER_H_

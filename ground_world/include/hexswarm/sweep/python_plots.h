@@ -2,8 +2,8 @@
 // writes the data and runs them. The interpreter is $HEXSWARM_PYTHON, else
 // /usr/bin/python3 (Debian's, which has python3-matplotlib), else python3 on
 // PATH; the scripts are in $HEXSWARM_PLOTS_DIR, else the source tree's.
-#ifndef HEXSWARM_GROUND_WORLD_SWEEP_PYTHON_PLOTS_H_
-#define HEXSWARM_GROUND_WORLD_SWEEP_PYTHON_PLOTS_H_
+#ifndef HEXSWARM_SWEEP_PYTHON_PLOTS_H_
+#define HEXSWARM_SWEEP_PYTHON_PLOTS_H_
 
 #include <string>
 #include <vector>
@@ -23,4 +23,4 @@ void DrawSweepFigures(const std::string& sweep_dir);
 
 }  // namespace hexswarm::sweep
 
-#endif  // HEXSWARM_GROUND_WORLD_SWEEP_PYTHON_PLOTS_H_
+#endif  // HEXSWARM_SWEEP_PYTHON_PLOTS_H_

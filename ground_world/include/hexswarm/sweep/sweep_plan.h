@@ -2,15 +2,15 @@
 // runs of a cell (held out, MTBF, per subarea) follow from the choice made on
 // its selection rows, which is a pure function of those rows. So a shard,
 // a resumed sweep and a merge all derive the same runs from the same rows.
-#ifndef HEXSWARM_GROUND_WORLD_SWEEP_SWEEP_PLAN_H_
-#define HEXSWARM_GROUND_WORLD_SWEEP_SWEEP_PLAN_H_
+#ifndef HEXSWARM_SWEEP_SWEEP_PLAN_H_
+#define HEXSWARM_SWEEP_SWEEP_PLAN_H_
 
 #include <map>
 #include <vector>
 
-#include "hexswarm/world/scenario.h"
-#include "sweep/sweep_preset.h"
-#include "sweep/sweep_record.h"
+#include "hexswarm/scenario/scenario.h"
+#include "hexswarm/sweep/sweep_preset.h"
+#include "hexswarm/sweep/sweep_record.h"
 
 namespace hexswarm::sweep {
 
@@ -58,4 +58,4 @@ std::string ScenarioText(const Scenario& s);
 
 }  // namespace hexswarm::sweep
 
-#endif  // HEXSWARM_GROUND_WORLD_SWEEP_SWEEP_PLAN_H_
+#endif  // HEXSWARM_SWEEP_SWEEP_PLAN_H_

@@ -2,8 +2,8 @@
 // parameter grid searched for each cell, and the environments (seeds) used to
 // choose parameters (selection) and to report (held out). A preset is plain
 // data; SweepPlan (sweep_plan.h) turns it into runs.
-#ifndef HEXSWARM_GROUND_WORLD_SWEEP_SWEEP_PRESET_H_
-#define HEXSWARM_GROUND_WORLD_SWEEP_SWEEP_PRESET_H_
+#ifndef HEXSWARM_SWEEP_SWEEP_PRESET_H_
+#define HEXSWARM_SWEEP_SWEEP_PRESET_H_
 
 #include <cstdint>
 #include <optional>
@@ -70,4 +70,4 @@ std::string DescribeParams(const ParamSet& p);
 
 }  // namespace hexswarm::sweep
 
-#endif  // HEXSWARM_GROUND_WORLD_SWEEP_SWEEP_PRESET_H_
+#endif  // HEXSWARM_SWEEP_SWEEP_PRESET_H_

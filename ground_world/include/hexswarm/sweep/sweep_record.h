@@ -1,15 +1,15 @@
 // One run of a sweep: its identity (RunSpec, key) and its CSV row. Rows are
 // the sweep's only state: a run is done exactly when its row is in the file,
 // so resume and merge read rows and nothing else.
-#ifndef HEXSWARM_GROUND_WORLD_SWEEP_SWEEP_RECORD_H_
-#define HEXSWARM_GROUND_WORLD_SWEEP_SWEEP_RECORD_H_
+#ifndef HEXSWARM_SWEEP_SWEEP_RECORD_H_
+#define HEXSWARM_SWEEP_SWEEP_RECORD_H_
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "hexswarm/world/run_metrics.h"
-#include "sweep/sweep_preset.h"
+#include "hexswarm/sweep/sweep_preset.h"
 
 namespace hexswarm::sweep {
 
@@ -70,4 +70,4 @@ bool RowLess(const RunRow& a, const RunRow& b);
 
 }  // namespace hexswarm::sweep
 
-#endif  // HEXSWARM_GROUND_WORLD_SWEEP_SWEEP_RECORD_H_
+#endif  // HEXSWARM_SWEEP_SWEEP_RECORD_H_

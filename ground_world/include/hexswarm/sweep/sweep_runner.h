@@ -2,14 +2,14 @@
 // Simulation per run. Rows are appended and flushed as runs finish; a
 // resumed sweep reads them and runs only what is missing. When every run of
 // the shard is done it writes runs.csv and chosen.json (sweep_store.h).
-#ifndef HEXSWARM_GROUND_WORLD_SWEEP_SWEEP_RUNNER_H_
-#define HEXSWARM_GROUND_WORLD_SWEEP_SWEEP_RUNNER_H_
+#ifndef HEXSWARM_SWEEP_SWEEP_RUNNER_H_
+#define HEXSWARM_SWEEP_SWEEP_RUNNER_H_
 
 #include <atomic>
 #include <ostream>
 #include <string>
 
-#include "sweep/sweep_plan.h"
+#include "hexswarm/sweep/sweep_plan.h"
 
 namespace hexswarm::sweep {
 
@@ -40,4 +40,4 @@ SweepOutcome RunSweep(const SweepPlan& plan, const SweepOptions& options,
 
 }  // namespace hexswarm::sweep
 
-#endif  // HEXSWARM_GROUND_WORLD_SWEEP_SWEEP_RUNNER_H_
+#endif  // HEXSWARM_SWEEP_SWEEP_RUNNER_H_

@@ -7,16 +7,16 @@
 //   failures.log       runs that threw, with the message (retried on resume)
 //   runs.csv           when complete: every row, in canonical order
 //   chosen.json        when complete: the chosen parameters per cell
-#ifndef HEXSWARM_GROUND_WORLD_SWEEP_SWEEP_STORE_H_
-#define HEXSWARM_GROUND_WORLD_SWEEP_SWEEP_STORE_H_
+#ifndef HEXSWARM_SWEEP_SWEEP_STORE_H_
+#define HEXSWARM_SWEEP_SWEEP_STORE_H_
 
 #include <fstream>
 #include <mutex>
 #include <string>
 #include <vector>
 
-#include "sweep/sweep_plan.h"
-#include "sweep/sweep_record.h"
+#include "hexswarm/sweep/sweep_plan.h"
+#include "hexswarm/sweep/sweep_record.h"
 
 namespace hexswarm::sweep {
 
@@ -67,4 +67,4 @@ void WriteResults(const SweepPlan& plan, const std::vector<int>& cells,
 
 }  // namespace hexswarm::sweep
 
-#endif  // HEXSWARM_GROUND_WORLD_SWEEP_SWEEP_STORE_H_
+#endif  // HEXSWARM_SWEEP_SWEEP_STORE_H_

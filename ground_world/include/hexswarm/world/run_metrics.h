@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "hexswarm/world/scenario.h"
+#include "hexswarm/scenario/scenario.h"
 #include "hexswarm/world/world_run.h"
 
 namespace hexswarm {

@@ -2,8 +2,8 @@
 // temporary file renamed over the old one) so that a world killed at any
 // moment leaves the last complete step; read back by `ground_world world
 // --resume`. Plain text, one key per line.
-#ifndef HEXSWARM_GROUND_WORLD_DDS_WORLD_WORLD_CHECKPOINT_H_
-#define HEXSWARM_GROUND_WORLD_DDS_WORLD_WORLD_CHECKPOINT_H_
+#ifndef HEXSWARM_WORLD_WORLD_CHECKPOINT_H_
+#define HEXSWARM_WORLD_WORLD_CHECKPOINT_H_
 
 #include <string>
 
@@ -21,4 +21,4 @@ WorldRun::State ParseCheckpoint(const std::string& text);
 
 }  // namespace hexswarm
 
-#endif  // HEXSWARM_GROUND_WORLD_DDS_WORLD_WORLD_CHECKPOINT_H_
+#endif  // HEXSWARM_WORLD_WORLD_CHECKPOINT_H_

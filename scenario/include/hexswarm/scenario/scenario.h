@@ -1,7 +1,7 @@
 // Every parameter of a run, as a plain struct. Loaded and validated by
 // LoadScenario (scenario_loader.h); everything downstream trusts it.
-#ifndef HEXSWARM_WORLD_SCENARIO_H_
-#define HEXSWARM_WORLD_SCENARIO_H_
+#ifndef HEXSWARM_SCENARIO_SCENARIO_H_
+#define HEXSWARM_SCENARIO_SCENARIO_H_
 
 #include <cstdint>
 
@@ -26,4 +26,4 @@ int DefaultMaxSteps(int free_cells, int drones);
 
 }  // namespace hexswarm
 
-#endif  // HEXSWARM_WORLD_SCENARIO_H_
+#endif  // HEXSWARM_SCENARIO_SCENARIO_H_

@@ -1,8 +1,8 @@
 // The scenario flags shared by the commands that run a scenario
-// (run, launch, drill): each becomes an override of the YAML file, so that
+// (run, world, launch; and drone_agent): each becomes an override of the YAML file, so that
 // one loader validates everything.
-#ifndef HEXSWARM_GROUND_WORLD_CLI_SCENARIO_FLAGS_H_
-#define HEXSWARM_GROUND_WORLD_CLI_SCENARIO_FLAGS_H_
+#ifndef HEXSWARM_SCENARIO_SCENARIO_FLAGS_H_
+#define HEXSWARM_SCENARIO_SCENARIO_FLAGS_H_
 
 #include <map>
 #include <string>
@@ -10,9 +10,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "hexswarm/world/scenario.h"
+#include "hexswarm/scenario/scenario.h"
 
-namespace hexswarm::cli {
+namespace hexswarm {
 
 struct ScenarioFlags {
   std::string config;
@@ -24,6 +24,6 @@ void AddScenarioFlags(CLI::App* cmd, ScenarioFlags* flags);
 // Throws ConfigError.
 Scenario LoadFromFlags(const ScenarioFlags& flags);
 
-}  // namespace hexswarm::cli
+}  // namespace hexswarm
 
-#endif  // HEXSWARM_GROUND_WORLD_CLI_SCENARIO_FLAGS_H_
+#endif  // HEXSWARM_SCENARIO_SCENARIO_FLAGS_H_

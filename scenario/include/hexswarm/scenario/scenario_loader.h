@@ -7,15 +7,15 @@
 // relay, alpha, beta, mtbf, mttr, seed, max_steps, endgame_factor,
 // map_sharing, silent_while_exploring, weighted, endgame_bidding, decision_delay, and the map pso
 // with inertia, cognitive, social, max_speed, cone_degrees.
-#ifndef HEXSWARM_WORLD_SCENARIO_LOADER_H_
-#define HEXSWARM_WORLD_SCENARIO_LOADER_H_
+#ifndef HEXSWARM_SCENARIO_SCENARIO_LOADER_H_
+#define HEXSWARM_SCENARIO_SCENARIO_LOADER_H_
 
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "hexswarm/world/scenario.h"
+#include "hexswarm/scenario/scenario.h"
 
 namespace hexswarm {
 
@@ -33,4 +33,4 @@ std::vector<std::pair<std::string, std::string>> DescribeScenario(const Scenario
 
 }  // namespace hexswarm
 
-#endif  // HEXSWARM_WORLD_SCENARIO_LOADER_H_
+#endif  // HEXSWARM_SCENARIO_SCENARIO_LOADER_H_

@@ -1,8 +1,8 @@
 // Turns SIGINT and SIGTERM into a flag that workers poll, without a signal
 // handler or global state: the signals are blocked in this thread (and so in
 // every thread started after it) and a watcher thread waits for them.
-#ifndef HEXSWARM_GROUND_WORLD_SWEEP_STOP_SIGNAL_H_
-#define HEXSWARM_GROUND_WORLD_SWEEP_STOP_SIGNAL_H_
+#ifndef HEXSWARM_SWEEP_STOP_SIGNAL_H_
+#define HEXSWARM_SWEEP_STOP_SIGNAL_H_
 
 #include <atomic>
 #include <csignal>
@@ -29,4 +29,4 @@ class StopSignal {
 
 }  // namespace hexswarm::sweep
 
-#endif  // HEXSWARM_GROUND_WORLD_SWEEP_STOP_SIGNAL_H_
+#endif  // HEXSWARM_SWEEP_STOP_SIGNAL_H_

@@ -1,0 +1,12 @@
+# What every hexswarm program shares around its own work: the entry seam
+# (command line to exit code).
+
+add_library(hexswarm_app
+  src/cli_main.cc
+)
+add_library(hexswarm::app ALIAS hexswarm_app)
+target_include_directories(hexswarm_app PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(hexswarm_app
+  PUBLIC hexswarm::core CLI11::CLI11
+  PRIVATE hexswarm::warnings)

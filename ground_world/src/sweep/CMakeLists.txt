@@ -1,0 +1,19 @@
+# The sweep: grid search over Table 1, held-out evaluation, shards, figures.
+add_library(hexswarm_sweep
+  sweep_preset.cc
+  sweep_record.cc
+  sweep_plan.cc
+  sweep_store.cc
+  sweep_runner.cc
+  progress.cc
+  stop_signal.cc
+  python_plots.cc
+  map_render.cc
+)
+add_library(hexswarm::sweep ALIAS hexswarm_sweep)
+target_compile_definitions(hexswarm_sweep PRIVATE
+  HEXSWARM_PLOTS_DIR="${PROJECT_SOURCE_DIR}/ground_world/plots")
+find_package(Threads REQUIRED)
+target_link_libraries(hexswarm_sweep
+  PUBLIC hexswarm::sim
+  PRIVATE hexswarm::scenario nlohmann_json::nlohmann_json Threads::Threads hexswarm::warnings)

@@ -1,0 +1,22 @@
+# The scenario: every parameter of a run as a plain struct, its one
+# validating loader, and the command-line flags that override it. Both
+# binaries (ground_world, drone_agent) stand on it; it stands on the core.
+
+add_library(hexswarm_scenario
+  src/scenario.cc
+  src/scenario_loader.cc
+)
+add_library(hexswarm::scenario ALIAS hexswarm_scenario)
+target_include_directories(hexswarm_scenario PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(hexswarm_scenario
+  PUBLIC hexswarm::core
+  PRIVATE yaml-cpp hexswarm::warnings)
+
+# The scenario flags of every command that runs a scenario: each flag is an
+# override of the YAML file, so that the loader validates everything.
+add_library(hexswarm_scenario_flags src/scenario_flags.cc)
+add_library(hexswarm::scenario_flags ALIAS hexswarm_scenario_flags)
+target_link_libraries(hexswarm_scenario_flags
+  PUBLIC hexswarm::scenario CLI11::CLI11
+  PRIVATE hexswarm::warnings)
