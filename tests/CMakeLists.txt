@@ -1,4 +1,5 @@
 include(GoogleTest)
+add_subdirectory(app)
 add_subdirectory(unit)
 add_subdirectory(integration)
 add_subdirectory(transport)

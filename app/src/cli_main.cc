@@ -1,10 +1,19 @@
 #include "hexswarm/app/cli_main.h"
 
+#include <exception>
 #include <iostream>
 
 #include "hexswarm/core/errors.h"
 
 namespace hexswarm::cli {
+namespace {
+
+int Report(const char* program, const std::string& what, int code) {
+  std::cerr << program << ": " << what << "\n";
+  return code;
+}
+
+}  // namespace
 
 int ParseAndRun(const char* program, CLI::App* app, int argc, char** argv,
                 const std::function<int()>& body) {
@@ -12,18 +21,20 @@ int ParseAndRun(const char* program, CLI::App* app, int argc, char** argv,
     app->parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app->exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app->exit(e);
   } catch (const CLI::ParseError& e) {
     app->exit(e);
-    return 2;
+    return ExitCode::kBadInput;
   }
   try {
     return body();
-  } catch (const ConfigError& e) {
-    std::cerr << program << ": " << e.what() << "\n";
-    return 2;
   } catch (const Error& e) {
-    std::cerr << program << ": " << e.what() << "\n";
-    return 1;
+    return Report(program, e.what(), e.exit_code());
+  } catch (const std::exception& e) {
+    return Report(program, std::string("unexpected error: ") + e.what(), ExitCode::kFailure);
+  } catch (...) {
+    return Report(program, "unexpected error (not a std::exception)", ExitCode::kFailure);
   }
 }
 

@@ -5,8 +5,6 @@
 // parameters; the world (`ground_world world` or `ground_world launch`) tells
 // it where it is each step.
 #include <algorithm>
-#include <atomic>
-#include <csignal>
 #include <exception>
 #include <iostream>
 #include <memory>
@@ -17,23 +15,16 @@
 
 #include <CLI/CLI.hpp>
 
+#include "hexswarm/app/cli_main.h"
+#include "hexswarm/app/stop_token.h"
 #include "hexswarm/core/errors.h"
 #include "hexswarm/core/grid.h"
 #include "hexswarm/node/agent_node.h"
 #include "hexswarm/node/run_config.h"
-#include "hexswarm/transport/transport_factory.h"
-#include "hexswarm/app/cli_main.h"
 #include "hexswarm/scenario/scenario_flags.h"
+#include "hexswarm/transport/transport_factory.h"
 
 namespace {
-
-std::atomic<bool> g_stop{false};  // lock-free: set from the signal handler
-std::atomic<int> g_signal{0};
-
-void OnSignal(int signo) {
-  g_signal.store(signo);
-  g_stop.store(true);
-}
 
 struct AgentFlags {
   hexswarm::ScenarioFlags scenario;
@@ -48,7 +39,7 @@ struct AgentFlags {
 // One drone: its own participants (Cyclone shares one domain instance per
 // process between them), node and result. Returns its exit code.
 int RunOne(const AgentFlags& flags, const hexswarm::Scenario& scenario, const hexswarm::Grid& grid,
-           const std::string& vendor, int id) {
+           const std::string& vendor, int id, const hexswarm::StopToken& stop) {
   hexswarm::AgentNodeOptions options;
   options.mode = hexswarm::ParseRunMode(flags.mode);
   options.rejoin = flags.rejoin;
@@ -57,7 +48,7 @@ int RunOne(const AgentFlags& flags, const hexswarm::Scenario& scenario, const he
   auto link = hexswarm::CreateAgentWorldLink(vendor, config);
   hexswarm::AgentNode node(grid, scenario.agent, id, scenario.drones, scenario.seed,
                            transport.get(), link.get(), options, &std::cerr);
-  const hexswarm::AgentNodeResult r = node.Run(g_stop);
+  const hexswarm::AgentNodeResult r = node.Run(stop.flag());
   if (flags.verbose || r.dropped() > 0 || r.gather_timeouts > 0) {
     std::ostringstream line;  // one write: agents share the launcher's stderr
     line << "drone_agent " << id << " (" << vendor << "): " << r.steps
@@ -68,14 +59,14 @@ int RunOne(const AgentFlags& flags, const hexswarm::Scenario& scenario, const he
     std::cerr << line.str() << std::flush;
   }
   switch (r.end) {
-    case hexswarm::AgentNodeResult::End::kRunOver: return 0;
-    case hexswarm::AgentNodeResult::End::kTimeout: return 1;
+    case hexswarm::AgentNodeResult::End::kRunOver: return hexswarm::ExitCode::kOk;
+    case hexswarm::AgentNodeResult::End::kTimeout: return hexswarm::ExitCode::kFailure;
     case hexswarm::AgentNodeResult::End::kStopped: break;
   }
-  return 128 + g_signal.load();
+  return hexswarm::InterruptedError::ExitCodeFor(stop.signal());
 }
 
-int RunAgent(const AgentFlags& flags) {
+int RunAgent(const AgentFlags& flags, const hexswarm::StopToken& stop) {
   const hexswarm::Scenario scenario = hexswarm::LoadFromFlags(flags.scenario);
   for (std::size_t i = 0; i < flags.ids.size(); ++i) {
     const int id = flags.ids[i];
@@ -95,7 +86,7 @@ int RunAgent(const AgentFlags& flags) {
     throw hexswarm::ConfigError("dds", "'" + flags.dds + "'", e.what());
   }
   const hexswarm::Grid grid(scenario.grid);
-  if (flags.ids.size() == 1) return RunOne(flags, scenario, grid, vendor, flags.ids[0]);
+  if (flags.ids.size() == 1) return RunOne(flags, scenario, grid, vendor, flags.ids[0], stop);
   // Several drones: the first error stops the others and is rethrown (and
   // reported) once all have ended; otherwise the worst exit code wins.
   std::vector<int> codes(flags.ids.size(), 0);
@@ -104,10 +95,10 @@ int RunAgent(const AgentFlags& flags) {
   for (std::size_t i = 0; i < flags.ids.size(); ++i) {
     threads.emplace_back([&, i] {
       try {
-        codes[i] = RunOne(flags, scenario, grid, vendor, flags.ids[i]);
+        codes[i] = RunOne(flags, scenario, grid, vendor, flags.ids[i], stop);
       } catch (...) {
         errors[i] = std::current_exception();
-        g_stop.store(true);
+        stop.RequestStop();
       }
     });
   }
@@ -133,6 +124,7 @@ int RunAgent(const AgentFlags& flags) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const hexswarm::StopToken stop;  // before any thread starts
   CLI::App app{"hexswarm drone_agent: one drone over DDS (Fast DDS or Cyclone DDS)"};
   AgentFlags flags;
   flags.naming.qos_dir = hexswarm::DefaultQosDir();
@@ -150,9 +142,6 @@ int main(int argc, char** argv) {
   app.add_flag("--rejoin", flags.rejoin,
                "restarted agent: get the map back from the peers (resync) and number messages after the step");
   hexswarm::AddScenarioFlags(&app, &flags.scenario);
-  return hexswarm::cli::ParseAndRun("drone_agent", &app, argc, argv, [&] {
-    std::signal(SIGTERM, OnSignal);
-    std::signal(SIGINT, OnSignal);
-    return RunAgent(flags);
-  });
+  return hexswarm::cli::ParseAndRun("drone_agent", &app, argc, argv,
+                                     [&] { return RunAgent(flags, stop); });
 }

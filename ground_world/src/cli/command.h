@@ -1,7 +1,8 @@
 // A ground_world subcommand: its CLI11 app and what runs it. A command's
 // Make*Command(CLI::App* parent) adds its options to a subcommand and returns
-// this; its options live in the closure. Errors: throw ConfigError (exit 2)
-// or another hexswarm::Error (exit 1); return the exit code otherwise.
+// this; its options live in the closure. It runs with the process's stop
+// token. Errors: throw (hexswarm/core/errors.h: each type carries its exit
+// code, the entry seam prints it); return an ExitCode otherwise.
 #ifndef HEXSWARM_GROUND_WORLD_CLI_COMMAND_H_
 #define HEXSWARM_GROUND_WORLD_CLI_COMMAND_H_
 
@@ -9,11 +10,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "hexswarm/app/stop_token.h"
+
 namespace hexswarm::cli {
 
 struct Command {
   CLI::App* app;
-  std::function<int()> run;
+  std::function<int(const StopToken& stop)> run;
 };
 
 }  // namespace hexswarm::cli

@@ -1,7 +1,6 @@
 #include "dds_run_flags.h"
 
 #include <algorithm>
-#include <csignal>
 #include <iomanip>
 #include <iostream>
 #include <numeric>
@@ -13,14 +12,6 @@
 
 namespace hexswarm::cli {
 namespace {
-
-std::atomic<bool> g_stop{false};
-std::atomic<int> g_signal{0};
-
-void OnSignal(int signo) {
-  g_signal.store(signo);
-  g_stop.store(true);
-}
 
 double Percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
@@ -64,14 +55,6 @@ std::string CheckedVendor(const std::string& name) {
     throw ConfigError("dds", "'" + name + "'", e.what());
   }
 }
-
-const std::atomic<bool>& InstallStopHandlers() {
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
-  return g_stop;
-}
-
-int StopSignal() { return g_signal.load(); }
 
 void PrintRun(const DdsRunFlags& flags, const RunMetrics& m, const WorldNodeStats& s) {
   std::cout << (flags.json ? MetricsToJson(m) + "\n" : MetricsSummary(m));

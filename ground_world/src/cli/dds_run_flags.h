@@ -3,7 +3,6 @@
 #ifndef HEXSWARM_GROUND_WORLD_CLI_DDS_RUN_FLAGS_H_
 #define HEXSWARM_GROUND_WORLD_CLI_DDS_RUN_FLAGS_H_
 
-#include <atomic>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -30,10 +29,6 @@ WorldNodeOptions WorldOptionsFrom(const DdsRunFlags& flags);
 // A vendor name for one participant; throws ConfigError (exit 2) if the vendor
 // was not built or is unknown (never a fallback).
 std::string CheckedVendor(const std::string& name);
-
-// SIGINT / SIGTERM set the returned flag (handlers installed once per call).
-const std::atomic<bool>& InstallStopHandlers();
-int StopSignal();
 
 // Prints the metrics like `ground_world run` (and the bench figures to stderr).
 void PrintRun(const DdsRunFlags& flags, const RunMetrics& metrics, const WorldNodeStats& stats);

@@ -22,15 +22,9 @@ struct DrillFlags {
   bool json = false;
 };
 
-int RunDrillCommand(DrillFlags flags) {
+int RunDrillCommand(DrillFlags flags, const StopToken& stop) {
   // Everything is checked before anything starts: the file, refused faults.
-  drill::DrillSpec spec;
-  try {
-    spec = drill::LoadDrill(flags.file);
-  } catch (const drill::RefusedFaultError& e) {
-    std::cerr << "ground_world: " << e.what() << "\n";
-    return 2;
-  }
+  const drill::DrillSpec spec = drill::LoadDrill(flags.file);
   auto& o = flags.options;
   const drill::DrillPaths paths = drill::DefaultDrillPaths();
   if (o.host_tool.empty()) o.host_tool = o.hosts == "podman" ? paths.podman_tool : paths.netns_tool;
@@ -45,24 +39,17 @@ int RunDrillCommand(DrillFlags flags) {
   if (o.run.empty()) o.run = "hx" + std::to_string(getpid() % 10000000);
   if (o.work_dir.empty()) o.work_dir = "/tmp/hexswarm-drill-" + o.run;
   if (geteuid() != 0) {
-    std::cerr << "ground_world: drill needs root (network namespaces, nftables, tc, podman)\n";
-    return 77;
+    throw SkippedError("drill needs root (network namespaces, nftables, tc, podman)");
   }
   mkdir(o.work_dir.c_str(), 0755);
-  drill::DrillResult result;
-  try {
-    result = drill::RunDrill(spec, o);
-  } catch (const drill::RefusedFaultError& e) {
-    std::cerr << "ground_world: " << e.what() << "\n";
-    return 2;
-  }
+  const drill::DrillResult result = drill::RunDrill(spec, o, stop);
   if (flags.json) {
     std::cout << drill::ResultToJson(result).dump(2) << "\n";
   } else {
     std::cout << drill::ResultTable(result);
   }
-  if (result.interrupted) return 130;
-  return result.completed && result.error.empty() ? 0 : 1;
+  if (result.interrupted) return ExitCode::kInterrupted;
+  return result.completed && result.error.empty() ? ExitCode::kOk : ExitCode::kFailure;
 }
 
 }  // namespace
@@ -85,7 +72,7 @@ Command MakeDrillCommand(CLI::App* parent) {
   app->add_option("--host-tool", flags->options.host_tool, "override the host tool script");
   app->add_option("--probe", flags->options.probe, "override the probe binary");
   app->add_option("--qos", flags->options.qos_file, "override hexswarm_qos.yaml");
-  return {app, [flags] { return RunDrillCommand(*flags); }};
+  return {app, [flags](const StopToken& stop) { return RunDrillCommand(*flags, stop); }};
 }
 
 }  // namespace hexswarm::cli

@@ -80,7 +80,7 @@ std::vector<std::pair<std::string, std::string>> AgentGroups(const std::string& 
   return groups;
 }
 
-int Launch(LaunchOptions options) {
+int Launch(LaunchOptions options, const StopToken& stop) {
   if (options.per_process < 1) {
     throw ConfigError("agents-per-process", std::to_string(options.per_process), "at least 1");
   }
@@ -108,7 +108,6 @@ int Launch(LaunchOptions options) {
   if (naming.domain_base < 0) naming.domain_base = DomainBaseFor(static_cast<int>(getpid()));
   if (naming.run_name.empty()) naming.run_name = "hx" + std::to_string(getpid());
 
-  const auto& stop = InstallStopHandlers();
   auto link = CreateWorldAgentLink(world_vendor, MakeRunConfig(naming, -1));
   WorldNode world(scenario, link.get(), world_options);
   AgentProcesses agents;  // torn down on every way out of this scope
@@ -121,7 +120,7 @@ int Launch(LaunchOptions options) {
   std::vector<long> rss;
   const auto should_stop = [&] {
     if (failure.empty()) failure = agents.PollFailure();
-    return stop.load() || !failure.empty() ||
+    return stop.stopped() || !failure.empty() ||
            (options.dds.timeout_s > 0 && std::chrono::steady_clock::now() > deadline);
   };
   const auto before_end = [&] {
@@ -132,10 +131,7 @@ int Launch(LaunchOptions options) {
     metrics = world.Run(should_stop, before_end);
   } catch (const TransportError& e) {
     agents.Shutdown(std::chrono::milliseconds(0), std::chrono::milliseconds(2000));
-    if (stop.load()) {
-      std::cerr << "ground_world: interrupted; agents stopped\n";
-      return 128 + StopSignal();
-    }
+    if (stop.stopped()) throw InterruptedError("interrupted; agents stopped", stop.signal());
     throw TransportError(failure.empty() ? std::string(e.what()) : e.what() + ("; " + failure));
   }
   const int signalled = agents.Shutdown(std::chrono::milliseconds(5000),
@@ -155,7 +151,7 @@ int Launch(LaunchOptions options) {
   if (signalled > 0) {
     std::cerr << "ground_world: " << signalled << " agent processes had to be signalled at the end\n";
   }
-  return 0;
+  return ExitCode::kOk;
 }
 
 }  // namespace
@@ -171,7 +167,7 @@ Command MakeLaunchCommand(CLI::App* parent) {
                   "drones per drone_agent process, one thread each (default 1)");
   cmd->add_option("--agent-bin", options->agent_bin,
                   "the drone_agent binary (default: $HEXSWARM_DRONE_AGENT, or beside ground_world)");
-  return {cmd, [options] { return Launch(*options); }};
+  return {cmd, [options](const StopToken& stop) { return Launch(*options, stop); }};
 }
 
 }  // namespace hexswarm::cli

@@ -5,8 +5,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "hexswarm/app/cli_main.h"
 #include "command.h"
+#include "hexswarm/app/cli_main.h"
+#include "hexswarm/app/stop_token.h"
+#include "hexswarm/core/errors.h"
 #include "drill_command.h"
 #include "launch_command.h"
 #include "plot_command.h"
@@ -16,6 +18,7 @@
 #include "world_command.h"
 
 int main(int argc, char** argv) {
+  const hexswarm::StopToken stop;  // before any thread starts
   CLI::App app{"hexswarm ground_world: simulate, launch and evaluate drone swarms"};
   app.require_subcommand(1);
   std::vector<hexswarm::cli::Command> commands;
@@ -28,8 +31,8 @@ int main(int argc, char** argv) {
   commands.push_back(hexswarm::cli::MakeLaunchCommand(&app));
   return hexswarm::cli::ParseAndRun("ground_world", &app, argc, argv, [&] {
     for (const auto& command : commands) {
-      if (command.app->parsed()) return command.run();
+      if (command.app->parsed()) return command.run(stop);
     }
-    return 0;
+    return hexswarm::ExitCode::kOk;
   });
 }

@@ -16,7 +16,7 @@ Command MakePlotCommand(CLI::App* parent) {
   CLI::App* cmd = parent->add_subcommand(
       "plot", "Draw a complete sweep's figures (PNG, SVG) and its claims report");
   cmd->add_option("--sweep", *dir, "the sweep's output directory")->required();
-  return {cmd, [dir] {
+  return {cmd, [dir](const StopToken&) {
             const auto dir_path = std::filesystem::path(*dir);
             if (!std::filesystem::exists(dir_path / sweep::kRunsCsv)) {
               if (!std::filesystem::exists(dir_path / sweep::kPartialCsv)) {
@@ -28,7 +28,7 @@ Command MakePlotCommand(CLI::App* parent) {
             sweep::DrawSweepFigures(*dir);
             std::cout << "figures in " << *dir << "/figures, claims in " << *dir
                       << "/claims.md\n";
-            return 0;
+            return ExitCode::kOk;
           }};
 }
 

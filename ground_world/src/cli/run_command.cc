@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hexswarm/world/metrics_report.h"
+#include "hexswarm/core/errors.h"
 #include "hexswarm/sim/simulation.h"
 #include "hexswarm/scenario/scenario_flags.h"
 #include "hexswarm/sweep/map_render.h"
@@ -19,13 +20,16 @@ struct RunOptions {
   std::vector<std::string> render;  // map pictures, .png or .svg
 };
 
-int Run(const RunOptions& options) {
+int Run(const RunOptions& options, const StopToken& stop) {
   const Scenario scenario = LoadFromFlags(options.scenario);
   Simulation sim(scenario);  // validates the world before anything runs
-  const RunMetrics metrics = sim.Run();
+  while (sim.StepOnce()) {
+    if (stop.stopped()) throw InterruptedError("interrupted", stop.signal());
+  }
+  const RunMetrics metrics = sim.Metrics();
   std::cout << (options.json ? MetricsToJson(metrics) + "\n" : MetricsSummary(metrics));
   sweep::RenderMap(sim, metrics, options.render);
-  return 0;
+  return ExitCode::kOk;
 }
 
 }  // namespace
@@ -39,7 +43,7 @@ Command MakeRunCommand(CLI::App* parent) {
   cmd->add_option("--render", options->render,
                   "draw the map of the run (obstacles, visit counts) to FILE.png or "
                   "FILE.svg; may be repeated");
-  return {cmd, [options] { return Run(*options); }};
+  return {cmd, [options](const StopToken& stop) { return Run(*options, stop); }};
 }
 
 }  // namespace hexswarm::cli

@@ -6,7 +6,6 @@
 
 #include "hexswarm/core/errors.h"
 #include "hexswarm/sweep/python_plots.h"
-#include "hexswarm/sweep/stop_signal.h"
 #include "hexswarm/sweep/sweep_runner.h"
 
 namespace hexswarm::cli {
@@ -35,7 +34,7 @@ int PrintPlan(const sweep::SweepPlan& plan, int index, int count) {
     total += plan.RunsOfCell(c);
   }
   std::cerr << total << " runs\n";
-  return 0;
+  return ExitCode::kOk;
 }
 
 void ParseShard(const std::string& text, int* index, int* count) {
@@ -56,7 +55,7 @@ void ParseShard(const std::string& text, int* index, int* count) {
   }
 }
 
-int RunSweepCommand(const SweepCommandOptions& o) {
+int RunSweepCommand(const SweepCommandOptions& o, const StopToken& stop) {
   const sweep::SweepPlan plan(sweep::GetPreset(o.preset));
   sweep::SweepOptions options;
   options.out_dir = o.out.empty() ? "sweep-" + o.preset : o.out;
@@ -67,22 +66,18 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   if (o.jobs < 0) throw ConfigError("jobs", std::to_string(o.jobs), "0 (every core) or more");
   if (o.plan) return PrintPlan(plan, options.shard_index, options.shard_count);
 
-  sweep::SweepOutcome outcome;
-  {
-    const sweep::StopSignal stop;
-    outcome = sweep::RunSweep(plan, options, stop.flag(), &std::cerr);
-  }
+  const sweep::SweepOutcome outcome = sweep::RunSweep(plan, options, &stop.flag(), &std::cerr);
   switch (outcome.status) {
     case sweep::SweepStatus::kInterrupted:
       std::cerr << "sweep interrupted: " << outcome.already_done + outcome.ran << " of "
                 << outcome.total_runs << " runs are in " << options.out_dir
                 << "/runs.partial.csv; continue with the same command and --resume\n";
-      return 130;
+      return ExitCode::kInterrupted;
     case sweep::SweepStatus::kFailed:
       std::cerr << "sweep incomplete: " << outcome.failed << " runs failed (see "
                 << options.out_dir << "/failures.log); the others are kept, "
                 << "--resume retries the failed ones\n";
-      return 1;
+      return ExitCode::kFailure;
     case sweep::SweepStatus::kComplete:
       break;
   }
@@ -97,7 +92,7 @@ int RunSweepCommand(const SweepCommandOptions& o) {
     std::cout << "figures in " << options.out_dir << "/figures, claims in "
               << options.out_dir << "/claims.md\n";
   }
-  return 0;
+  return ExitCode::kOk;
 }
 
 }  // namespace
@@ -115,7 +110,7 @@ Command MakeSweepCommand(CLI::App* parent) {
   cmd->add_flag("--no-plots", o->no_plots, "do not draw the figures at the end");
   cmd->add_flag("--quiet", o->quiet, "no progress output");
   cmd->add_flag("--plan", o->plan, "print the runs of each cell (CSV) and run nothing");
-  return {cmd, [o] { return RunSweepCommand(*o); }};
+  return {cmd, [o](const StopToken& stop) { return RunSweepCommand(*o, stop); }};
 }
 
 }  // namespace hexswarm::cli

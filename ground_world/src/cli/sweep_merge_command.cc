@@ -70,7 +70,7 @@ int Merge(const MergeOptions& o) {
     sweep::DrawSweepFigures(o.out);
     std::cout << "figures in " << o.out << "/figures, claims in " << o.out << "/claims.md\n";
   }
-  return 0;
+  return ExitCode::kOk;
 }
 
 }  // namespace
@@ -82,7 +82,7 @@ Command MakeSweepMergeCommand(CLI::App* parent) {
   cmd->add_option("--out", o->out, "output directory")->required();
   cmd->add_option("shards", o->shards, "the shards' --out directories")->required();
   cmd->add_flag("--no-plots", o->no_plots, "do not draw the figures");
-  return {cmd, [o] { return Merge(*o); }};
+  return {cmd, [o](const StopToken&) { return Merge(*o); }};
 }
 
 }  // namespace hexswarm::cli

@@ -20,7 +20,7 @@ struct WorldOptions {
   bool resume = false;
 };
 
-int RunWorld(const WorldOptions& options) {
+int RunWorld(const WorldOptions& options, const StopToken& stop) {
   const Scenario scenario = LoadFromFlags(options.scenario);
   WorldNodeOptions world_options = WorldOptionsFrom(options.dds);
   world_options.checkpoint_file = options.checkpoint;
@@ -29,17 +29,16 @@ int RunWorld(const WorldOptions& options) {
     throw ConfigError("resume", "(without --checkpoint)", "--checkpoint FILE");
   }
   const std::string vendor = CheckedVendor(options.dds.dds);
-  const auto& stop = InstallStopHandlers();
   auto link = CreateWorldAgentLink(vendor, MakeRunConfig(options.dds.naming, -1));
   WorldNode world(scenario, link.get(), world_options);
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::seconds(options.dds.timeout_s);
   const bool limited = options.dds.timeout_s > 0;
   const RunMetrics metrics = world.Run([&] {
-    return stop.load() || (limited && std::chrono::steady_clock::now() > deadline);
+    return stop.stopped() || (limited && std::chrono::steady_clock::now() > deadline);
   });
   PrintRun(options.dds, metrics, world.stats());
-  return 0;
+  return ExitCode::kOk;
 }
 
 }  // namespace
@@ -54,7 +53,7 @@ Command MakeWorldCommand(CLI::App* parent) {
                   "write the run's state to FILE after every step");
   cmd->add_flag("--resume", options->resume,
                 "start from the --checkpoint FILE if it exists (a restarted world)");
-  return {cmd, [options] { return RunWorld(*options); }};
+  return {cmd, [options](const StopToken& stop) { return RunWorld(*options, stop); }};
 }
 
 }  // namespace hexswarm::cli

@@ -16,12 +16,13 @@ add_library(hexswarm::drill ALIAS hexswarm_drill)
 target_include_directories(hexswarm_drill PUBLIC
   $<BUILD_INTERFACE:${HEXSWARM_GROUND_WORLD_INCLUDE}>)
 target_link_libraries(hexswarm_drill
-  PUBLIC hexswarm::core nlohmann_json::nlohmann_json
+  PUBLIC hexswarm::core hexswarm::app nlohmann_json::nlohmann_json
   PRIVATE hexswarm::qos yaml-cpp fmt::fmt hexswarm::warnings)
 
 add_executable(hexswarm_drill_probe probe_main.cc)
 target_link_libraries(hexswarm_drill_probe PRIVATE
-  hexswarm::transport_dds hexswarm::qos CLI11::CLI11 nlohmann_json::nlohmann_json hexswarm::warnings)
+  hexswarm::transport_dds hexswarm::qos hexswarm::app CLI11::CLI11 nlohmann_json::nlohmann_json
+  hexswarm::warnings)
 
 get_filename_component(_hexswarm_source_dir ${CMAKE_CURRENT_SOURCE_DIR}/../../.. ABSOLUTE)
 set_property(SOURCE drill_paths.cc APPEND PROPERTY COMPILE_DEFINITIONS

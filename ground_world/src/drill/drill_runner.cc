@@ -1,11 +1,9 @@
 #include "hexswarm/drill/drill_runner.h"
 
-#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <fstream>
 #include <random>
@@ -42,49 +40,37 @@ struct BurstyState {
 
 class Runner {
  public:
-  Runner(const DrillSpec& spec, const DrillOptions& options, DrillResult* result)
+  Runner(const DrillSpec& spec, const DrillOptions& options, const StopToken& stop,
+         DrillResult* result)
       : spec_(spec),
         options_(options),
+        stop_(stop),
         result_(result),
         tool_(options.host_tool, options.run, options.work_dir),
         rng_(options.seed) {
     ids_ = LoadQosProfiles(options.qos_file).domains;
     for (int d : {ids_.short_range, ids_.long_range, ids_.control}) DomainPorts(d);  // < 101
-    sigemptyset(&signals_);
-    sigaddset(&signals_, SIGINT);
-    sigaddset(&signals_, SIGTERM);
-    sigaddset(&signals_, SIGHUP);
   }
 
   void Run() {
-    sigset_t old;
-    pthread_sigmask(SIG_BLOCK, &signals_, &old);
     try {
       Play();
     } catch (const std::exception& e) {
       result_->error = e.what();
     }
     CleanUp();
-    pthread_sigmask(SIG_SETMASK, &old, nullptr);
   }
 
  private:
   double Now() const { return static_cast<double>(WallMs() - epoch_ms_) / 1000.0; }
 
-  // Waits until drill time t; false if a signal came.
+  // Waits until drill time t; false if the stop token stopped it.
   bool WaitUntil(double t) {
-    for (;;) {
-      const double left = t - Now();
-      if (left <= 0) return true;
-      timespec ts{static_cast<time_t>(left), static_cast<long>((left - static_cast<long>(left)) * 1e9)};
-      const int sig = sigtimedwait(&signals_, nullptr, &ts);
-      if (sig > 0) {
-        result_->interrupted = true;
-        result_->error = "interrupted by signal " + std::to_string(sig);
-        return false;
-      }
-      if (sig < 0 && errno != EAGAIN && errno != EINTR) return true;
-    }
+    const auto left = std::chrono::milliseconds(static_cast<std::int64_t>(std::max(0.0, t - Now()) * 1000));
+    if (!stop_.WaitFor(left)) return true;
+    result_->interrupted = true;
+    result_->error = "interrupted by signal " + std::to_string(stop_.signal());
+    return false;
   }
 
   void Play() {
@@ -407,11 +393,11 @@ class Runner {
 
   const DrillSpec& spec_;
   const DrillOptions& options_;
+  const StopToken& stop_;
   DrillResult* result_;
   HostTool tool_;
   DomainIds ids_;
   std::mt19937_64 rng_;
-  sigset_t signals_;
   bool hosts_up_ = false;
   std::int64_t epoch_ms_ = 0;
   std::map<std::string, pid_t> pids_;        // world and agents
@@ -433,7 +419,7 @@ std::string AgentVendor(const std::string& dds, int agent) {
   return dds;
 }
 
-DrillResult RunDrill(const DrillSpec& spec, const DrillOptions& options) {
+DrillResult RunDrill(const DrillSpec& spec, const DrillOptions& options, const StopToken& stop) {
   for (const auto& f : spec.faults) {
     if (f.kind == FaultKind::kRestartWorld && spec.workload != "swarm") {
       throw ConfigError("restart_world", "(with workload probe)", "workload: swarm (the probes have no world)");
@@ -449,7 +435,7 @@ DrillResult RunDrill(const DrillSpec& spec, const DrillOptions& options) {
   result.work_dir = options.work_dir;
   result.agents = spec.agents;
   result.duration_s = spec.duration_s;
-  Runner runner(spec, options, &result);
+  Runner runner(spec, options, stop, &result);
   runner.Run();
   return result;
 }

@@ -20,6 +20,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "hexswarm/app/cli_main.h"
+#include "hexswarm/app/stop_token.h"
 #include "hexswarm/core/errors.h"
 #include "hexswarm/transport/qos_loader.h"
 #include "hexswarm/transport/transport_factory.h"
@@ -46,7 +48,7 @@ struct Options {
   std::string out;
 };
 
-int Run(const Options& options) {
+int Run(const Options& options, const hexswarm::StopToken& stop) {
   hexswarm::DdsEndpointConfig config;
   config.drone = options.id;
   config.qos = hexswarm::LoadQosProfiles(options.qos);
@@ -71,10 +73,7 @@ int Run(const Options& options) {
   std::ofstream file;
   if (!options.out.empty()) {
     file.open(options.out);
-    if (!file) {
-      std::cerr << "hexswarm_drill_probe: cannot write " << options.out << "\n";
-      return 1;
-    }
+    if (!file) throw hexswarm::Error("cannot write " + options.out);
   }
   std::ostream& out = options.out.empty() ? std::cout : file;
   const std::int64_t start = NowMs(options.epoch_ms);
@@ -97,7 +96,7 @@ int Run(const Options& options) {
   std::uint32_t sequence = options.first_sequence;
   const auto period = std::chrono::milliseconds(options.period_ms);
   auto next = std::chrono::steady_clock::now();
-  while (NowMs(options.epoch_ms) < options.end_ms) {
+  while (NowMs(options.epoch_ms) < options.end_ms && !stop.stopped()) {
     const std::int64_t now = NowMs(options.epoch_ms);
     hexswarm::MapDelta delta;
     delta.sender = options.id;
@@ -125,12 +124,14 @@ int Run(const Options& options) {
   }
   out << nlohmann::json{{"end_ms", NowMs(options.epoch_ms)}}.dump() << "\n";
   out.flush();
-  return out ? 0 : 1;
+  if (!out) throw hexswarm::Error("cannot write " + (options.out.empty() ? "stdout" : options.out));
+  return hexswarm::ExitCode::kOk;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  const hexswarm::StopToken stop;  // before any thread starts
   CLI::App app{"hexswarm drill probe: numbered DDS traffic for network drills"};
   Options options;
   app.add_option("--id", options.id, "sender id")->required();
@@ -148,11 +149,6 @@ int main(int argc, char** argv) {
   app.add_option("--partition-prefix", options.partition_prefix,
                  "partition names of its own (beside a swarm on the same domains)");
   app.add_option("--out", options.out, "JSON output file (default stdout)");
-  CLI11_PARSE(app, argc, argv);
-  try {
-    return Run(options);
-  } catch (const hexswarm::Error& e) {
-    std::cerr << "hexswarm_drill_probe: " << e.what() << "\n";
-    return 1;
-  }
+  return hexswarm::cli::ParseAndRun("hexswarm_drill_probe", &app, argc, argv,
+                                     [&] { return Run(options, stop); });
 }

@@ -6,7 +6,6 @@ add_library(hexswarm_sweep
   sweep_store.cc
   sweep_runner.cc
   progress.cc
-  stop_signal.cc
   python_plots.cc
   map_render.cc
 )

@@ -1,8 +1,8 @@
 // Runs a drill: brings the hosts up (network namespaces or podman containers,
 // through the host tool), starts the workload on them in real time, plays the
 // fault timeline, and ALWAYS undoes every fault and tears the hosts down, on
-// success, on error and on SIGINT/SIGTERM/SIGHUP (blocked while it runs and
-// taken synchronously, so no handler and no global state).
+// success, on error and when the stop token says so (SIGINT, SIGTERM, SIGHUP:
+// hexswarm/app/stop_token.h).
 #ifndef HEXSWARM_DRILL_DRILL_RUNNER_H_
 #define HEXSWARM_DRILL_DRILL_RUNNER_H_
 
@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "hexswarm/app/stop_token.h"
 #include "hexswarm/drill/drill_spec.h"
 #include "hexswarm/drill/probe_analysis.h"
 
@@ -57,7 +58,7 @@ struct DrillResult {
   int agents = 0;
   double duration_s = 0;
   bool completed = false;    // the timeline ran to its end
-  bool interrupted = false;  // a signal stopped it
+  bool interrupted = false;  // the stop token stopped it (a signal)
   std::string error;
   std::map<std::string, KindLoss> messages;
   std::vector<FaultResult> faults;
@@ -72,7 +73,7 @@ struct DrillResult {
 // Never throws after the hosts are up: errors end up in result.error, and the
 // hosts are down when it returns. ConfigError/RefusedFaultError are thrown
 // before anything starts.
-DrillResult RunDrill(const DrillSpec& spec, const DrillOptions& options);
+DrillResult RunDrill(const DrillSpec& spec, const DrillOptions& options, const StopToken& stop);
 
 // The vendor of agent i: options.dds, or alternating for "mixed".
 std::string AgentVendor(const std::string& dds, int agent);

@@ -14,10 +14,10 @@
 
 namespace hexswarm::drill {
 
-// A fault this kernel cannot emulate, named in the message.
-class RefusedFaultError : public Error {
+// A fault this kernel cannot emulate, named in the message (exit code 2).
+class RefusedFaultError : public BadInputError {
  public:
-  using Error::Error;
+  using BadInputError::BadInputError;
 };
 
 enum class DomainName { kShortRange, kLongRange, kControl };
