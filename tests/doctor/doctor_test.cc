@@ -9,9 +9,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "doctor/doctor.h"
-#include "doctor/doctor_report.h"
-#include "doctor/kernel_probe.h"
+#include "hexswarm/doctor/doctor.h"
+#include "hexswarm/doctor/doctor_report.h"
+#include "hexswarm/doctor/kernel_probe.h"
 
 namespace hexswarm::doctor {
 namespace {

@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "doctor/doctor.h"
-#include "doctor/doctor_report.h"
-#include "doctor/system_host_probe.h"
+#include "hexswarm/doctor/doctor.h"
+#include "hexswarm/doctor/doctor_report.h"
+#include "hexswarm/doctor/system_host_probe.h"
 #include "hexswarm/core/errors.h"
 #include "hexswarm/node/run_config.h"
 #include "hexswarm/transport/transport_factory.h"
-#include "sweep/python_plots.h"
+#include "hexswarm/sweep/python_plots.h"
 
 namespace hexswarm::cli {
 namespace {
@@ -91,7 +91,7 @@ int RunDoctorCommand(const DoctorFlags& flags) {
     throw ConfigError("only", "'" + flags.only.front() + "'", "a feature or check: " + list);
   }
   std::cout << (flags.json ? doctor::JsonReport(checks) + "\n" : doctor::TextReport(checks));
-  return doctor::MissingCount(checks) == 0 ? 0 : 1;
+  return doctor::MissingCount(checks) == 0 ? ExitCode::kOk : ExitCode::kFailure;
 }
 
 }  // namespace
@@ -104,7 +104,7 @@ Command MakeDoctorCommand(CLI::App* parent) {
   cmd->add_option("--only", flags->only, "only these checks or features (comma-separated)")
       ->delimiter(',');
   cmd->add_option("--qos-dir", flags->qos_dir, "the qos_profiles directory to check");
-  return {cmd, [flags] { return RunDoctorCommand(*flags); }};
+  return {cmd, [flags](const StopToken&) { return RunDoctorCommand(*flags); }};
 }
 
 }  // namespace hexswarm::cli

@@ -6,9 +6,10 @@
 #include <vector>
 
 #include "hexswarm/world/metrics_report.h"
-#include "hexswarm/world/simulation.h"
-#include "scenario_flags.h"
-#include "sweep/map_render.h"
+#include "hexswarm/core/errors.h"
+#include "hexswarm/sim/simulation.h"
+#include "hexswarm/scenario/scenario_flags.h"
+#include "hexswarm/sweep/map_render.h"
 
 namespace hexswarm::cli {
 namespace {
@@ -22,22 +23,21 @@ struct RunOptions {
 // The steps of each drone's path drawn in a map picture.
 constexpr std::size_t kPathSteps = 30;
 
-int Run(const RunOptions& options) {
+int Run(const RunOptions& options, const StopToken& stop) {
   const Scenario scenario = LoadFromFlags(options.scenario);
   sweep::CheckRenderOutputs(options.render);
   Simulation sim(scenario);  // validates the world before anything runs
   sweep::PathHistory paths(options.render.empty() ? 0 : kPathSteps);
-  if (options.render.empty()) {
-    sim.Run();
-  } else {
-    while (sim.StepOnce()) paths.Add(sim.world_run().positions());
+  while (sim.StepOnce()) {
+    if (stop.stopped()) throw InterruptedError("interrupted", stop.signal());
+    if (!options.render.empty()) paths.Add(sim.world_run().positions());
   }
   const RunMetrics metrics = sim.Metrics();
   std::cout << (options.json ? MetricsToJson(metrics) + "\n" : MetricsSummary(metrics));
   for (const std::string& written : sweep::RenderMap(sim, metrics, paths, options.render)) {
     std::cerr << "ground_world: map written to " << written << "\n";
   }
-  return 0;
+  return ExitCode::kOk;
 }
 
 }  // namespace
@@ -51,7 +51,7 @@ Command MakeRunCommand(CLI::App* parent) {
   cmd->add_option("--render", options->render,
                   "draw the map at the end of the run (obstacles, visit counts, subareas, "
                   "drones and their last 30 steps) to FILE.png or FILE.svg; may be repeated");
-  return {cmd, [options] { return Run(*options); }};
+  return {cmd, [options](const StopToken& stop) { return Run(*options, stop); }};
 }
 
 }  // namespace hexswarm::cli

@@ -1,4 +1,4 @@
-#include "doctor/check.h"
+#include "hexswarm/doctor/check.h"
 
 namespace hexswarm::doctor {
 

@@ -1,11 +1,11 @@
-#include "doctor/doctor.h"
+#include "hexswarm/doctor/doctor.h"
 
 #include <algorithm>
 #include <cctype>
 #include <regex>
 #include <sstream>
 
-#include "doctor/kernel_probe.h"
+#include "hexswarm/doctor/kernel_probe.h"
 
 namespace hexswarm::doctor {
 namespace {

@@ -1,10 +1,10 @@
-#include "doctor/doctor_report.h"
+#include "hexswarm/doctor/doctor_report.h"
 
 #include <set>
 
 #include <nlohmann/json.hpp>
 
-#include "doctor/doctor.h"
+#include "hexswarm/doctor/doctor.h"
 
 namespace hexswarm::doctor {
 namespace {

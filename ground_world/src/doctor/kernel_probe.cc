@@ -1,4 +1,4 @@
-#include "doctor/kernel_probe.h"
+#include "hexswarm/doctor/kernel_probe.h"
 
 #include <vector>
 

@@ -1,4 +1,4 @@
-#include "doctor/system_host_probe.h"
+#include "hexswarm/doctor/system_host_probe.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "drill/child_process.h"
+#include "../drill/child_process.h"  // the drills' process helper
 #include "hexswarm/core/errors.h"
 
 namespace hexswarm::doctor {

@@ -1,11 +1,10 @@
-#include "sweep/map_render.h"
+#include "hexswarm/sweep/map_render.h"
 
 #include <filesystem>
 
 #include <fmt/format.h>
 
 #include "hexswarm/core/errors.h"
-#include "hexswarm/world/scenario_loader.h"
 
 namespace hexswarm::sweep {
 namespace {
