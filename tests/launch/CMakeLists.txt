@@ -34,6 +34,15 @@ if(HEXSWARM_WITH_FASTDDS AND HEXSWARM_WITH_CYCLONEDDS)
   add_test(NAME launch_teardown COMMAND launch_test --gtest_filter=LaunchTeardown.*)
   set_tests_properties(launch_teardown PROPERTIES LABELS dds TIMEOUT 120)
 
+  add_executable(newcomer_test newcomer_test.cc)
+  target_compile_definitions(newcomer_test PRIVATE
+    HEXSWARM_GROUND_WORLD="$<TARGET_FILE:ground_world>"
+    HEXSWARM_DRONE_AGENT="$<TARGET_FILE:drone_agent>")
+  target_link_libraries(newcomer_test PRIVATE
+    hexswarm_launch_test_support nlohmann_json::nlohmann_json GTest::gtest_main hexswarm::warnings)
+  add_dependencies(newcomer_test ground_world drone_agent)
+  gtest_discover_tests(newcomer_test PROPERTIES LABELS dds TIMEOUT 180)
+
   add_executable(rogue_test rogue_test.cc)
   target_compile_definitions(rogue_test PRIVATE
     HEXSWARM_GROUND_WORLD="$<TARGET_FILE:ground_world>"

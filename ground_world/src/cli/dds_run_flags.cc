@@ -45,6 +45,13 @@ WorldNodeOptions WorldOptionsFrom(const DdsRunFlags& flags) {
     throw ConfigError("rate", std::to_string(flags.rate_hz), "0 < rate <= 10000 ticks/s");
   }
   o.rate_hz = flags.rate_hz;
+  if (flags.timeout_s < 0) {
+    throw ConfigError("timeout", std::to_string(flags.timeout_s), "seconds >= 0 (0: never)");
+  }
+  // A run that gives up after --timeout also gives up waiting for agents.
+  if (flags.timeout_s > 0) {
+    o.start_timeout = std::min(o.start_timeout, std::chrono::milliseconds(1000L * flags.timeout_s));
+  }
   return o;
 }
 
@@ -54,6 +61,11 @@ std::string CheckedVendor(const std::string& name) {
   } catch (const TransportError& e) {
     throw ConfigError("dds", "'" + name + "'", e.what());
   }
+}
+
+std::unique_ptr<RunProgress> MakeProgress(const char* who, const WorldNode& world) {
+  return std::make_unique<RunProgress>(&std::cerr, IsTerminal(2), who, world.free_cells(),
+                                       world.max_steps());
 }
 
 void PrintRun(const DdsRunFlags& flags, const RunMetrics& m, const WorldNodeStats& s) {

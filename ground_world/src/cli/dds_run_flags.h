@@ -3,6 +3,7 @@
 #ifndef HEXSWARM_GROUND_WORLD_CLI_DDS_RUN_FLAGS_H_
 #define HEXSWARM_GROUND_WORLD_CLI_DDS_RUN_FLAGS_H_
 
+#include <memory>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -10,6 +11,7 @@
 #include "hexswarm/dds_world/world_node.h"
 #include "hexswarm/node/run_config.h"
 #include "hexswarm/world/run_metrics.h"
+#include "hexswarm/world/run_progress.h"
 
 namespace hexswarm::cli {
 
@@ -29,6 +31,9 @@ WorldNodeOptions WorldOptionsFrom(const DdsRunFlags& flags);
 // A vendor name for one participant; throws ConfigError (exit 2) if the vendor
 // was not built or is unknown (never a fallback).
 std::string CheckedVendor(const std::string& name);
+
+// The progress line of a DDS run on stderr (`who`: "launch", "world").
+std::unique_ptr<RunProgress> MakeProgress(const char* who, const WorldNode& world);
 
 // Prints the metrics like `ground_world run` (and the bench figures to stderr).
 void PrintRun(const DdsRunFlags& flags, const RunMetrics& metrics, const WorldNodeStats& stats);

@@ -93,7 +93,9 @@ int Launch(LaunchOptions options, const StopToken& stop) {
     options.scenario.values["drones"] = std::to_string(options.agents);
   }
   const Scenario scenario = LoadFromFlags(options.scenario);
-  const WorldNodeOptions world_options = WorldOptionsFrom(options.dds);
+  WorldNodeOptions world_options = WorldOptionsFrom(options.dds);
+  world_options.log = &std::cerr;
+  world_options.start_hint = "the agents' own errors are above";
   std::string fleet = options.dds.dds;
   std::string world_vendor;
   if (fleet == kMixed) {
@@ -110,6 +112,8 @@ int Launch(LaunchOptions options, const StopToken& stop) {
 
   auto link = CreateWorldAgentLink(world_vendor, MakeRunConfig(naming, -1));
   WorldNode world(scenario, link.get(), world_options);
+  const auto progress = MakeProgress("launch", world);
+  world.AddObserver(progress.get());
   AgentProcesses agents;  // torn down on every way out of this scope
   for (const auto& [vendor, ids] : AgentGroups(fleet, scenario.drones, options.per_process)) {
     agents.Start(AgentArgs(options, bin, vendor, ids, naming));

@@ -1,6 +1,7 @@
 #include "world_command.h"
 
 #include <chrono>
+#include <iostream>
 #include <memory>
 #include <string>
 
@@ -20,6 +21,16 @@ struct WorldOptions {
   bool resume = false;
 };
 
+// How an agent joins this world: its vendor, naming and the same scenario.
+std::string StartHint(const WorldOptions& o, const std::string& vendor) {
+  std::string hint = "start each with: drone_agent --dds " + vendor + " --id ID";
+  if (o.dds.naming.domain_base >= 0) {
+    hint += " --domain-base " + std::to_string(o.dds.naming.domain_base);
+  }
+  if (!o.dds.naming.run_name.empty()) hint += " --run-name " + o.dds.naming.run_name;
+  return hint + " and the scenario flags given here";
+}
+
 int RunWorld(const WorldOptions& options, const StopToken& stop) {
   const Scenario scenario = LoadFromFlags(options.scenario);
   WorldNodeOptions world_options = WorldOptionsFrom(options.dds);
@@ -29,8 +40,12 @@ int RunWorld(const WorldOptions& options, const StopToken& stop) {
     throw ConfigError("resume", "(without --checkpoint)", "--checkpoint FILE");
   }
   const std::string vendor = CheckedVendor(options.dds.dds);
+  world_options.log = &std::cerr;
+  world_options.start_hint = StartHint(options, vendor);
   auto link = CreateWorldAgentLink(vendor, MakeRunConfig(options.dds.naming, -1));
   WorldNode world(scenario, link.get(), world_options);
+  const auto progress = MakeProgress("world", world);
+  world.AddObserver(progress.get());
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::seconds(options.dds.timeout_s);
   const bool limited = options.dds.timeout_s > 0;

@@ -44,17 +44,51 @@ WorldNode::WorldNode(const Scenario& scenario, WorldAgentLink* link, WorldNodeOp
 
 WorldNode::~WorldNode() = default;
 
+namespace {
+
+// "0-3, 5, 9-10": the ids not yet heard.
+std::string Missing(const std::vector<char>& heard) {
+  std::string out;
+  const int n = static_cast<int>(heard.size());
+  for (int d = 0; d < n; ++d) {
+    if (heard[d]) continue;
+    int last = d;
+    while (last + 1 < n && !heard[last + 1]) ++last;
+    out += (out.empty() ? "" : ", ") + std::to_string(d) +
+           (last > d ? "-" + std::to_string(last) : "");
+    d = last;
+  }
+  return out;
+}
+
+constexpr auto kWaitReport = std::chrono::seconds(3);
+
+}  // namespace
+
 void WorldNode::WaitForAgents(const std::function<bool()>& should_stop) {
   const int n = run_->num_drones();
   std::vector<char> heard(n, 0);
   int count = 0;
   const auto start = Clock::now();
+  auto next_report = start + kWaitReport;
+  const std::string hint = options_.start_hint.empty() ? "" : "; " + options_.start_hint;
   while (count < n) {
-    if (should_stop()) throw TransportError("world: stopped while waiting for agents");
-    if (Clock::now() - start > options_.start_timeout) {
+    if (should_stop()) {
+      throw TransportError("world: stopped while waiting for agents: heard " +
+                           std::to_string(count) + " of " + std::to_string(n) +
+                           "; never heard drones " + Missing(heard) + hint);
+    }
+    const auto now = Clock::now();
+    if (now - start > options_.start_timeout) {
       throw TransportError("world: heard " + std::to_string(count) + " of " +
                            std::to_string(n) + " agents within " +
-                           std::to_string(options_.start_timeout.count()) + " ms");
+                           std::to_string(options_.start_timeout.count()) +
+                           " ms; never heard drones " + Missing(heard) + hint);
+    }
+    if (options_.log != nullptr && now >= next_report) {
+      next_report = now + kWaitReport;
+      *options_.log << "world: waiting for agents, heard " << count << " of " << n
+                    << "; missing drones " << Missing(heard) << hint << std::endl;
     }
     for (const Heartbeat& h : link_->TakeHeartbeats()) {
       if (h.drone < 0 || h.drone >= n) {
@@ -155,8 +189,8 @@ RunMetrics WorldNode::Run(const std::function<bool()>& should_stop,
                           const std::function<void()>& before_end) {
   const int n = run_->num_drones();
   const auto observe = [&] {
-    const std::vector<char>& up = links_->Advance();
-    for (DroneId d = 0; d < n; ++d) link_->PublishObservation(run_->Observe(d, up[d] != 0));
+    link_up_ = links_->Advance();
+    for (DroneId d = 0; d < n; ++d) link_->PublishObservation(run_->Observe(d, link_up_[d] != 0));
   };
   // The first step's observations go out before the agents are awaited: a
   // drone learns where it starts and sets up its endpoints before it says it
@@ -176,6 +210,7 @@ RunMetrics WorldNode::Run(const std::function<bool()>& should_stop,
         std::chrono::duration<double, std::milli>(Clock::now() - tick_at).count());
     run_->ApplyMoves(moves_);
     if (!options_.checkpoint_file.empty()) SaveCheckpoint(options_.checkpoint_file, run_->Snapshot());
+    for (RunObserver* o : observers_) o->OnStep(*run_, link_up_);
   }
   stats_.run_s = Seconds(Clock::now() - start);
   stats_.steps = run_->step();
@@ -186,6 +221,7 @@ RunMetrics WorldNode::Run(const std::function<bool()>& should_stop,
   for (const std::uint64_t d : dropped_) m.traffic.dropped_messages += d;
   m.link_failures = links_->failures();
   m.link_down_steps = links_->down_steps();
+  for (RunObserver* o : observers_) o->OnEnd(m);
   return m;
 }
 

@@ -7,10 +7,11 @@ add_library(hexswarm_world
   run_metrics.cc
   metrics_report.cc
   world_checkpoint.cc
+  run_progress.cc
 )
 add_library(hexswarm::world ALIAS hexswarm_world)
 target_include_directories(hexswarm_world PUBLIC
   $<BUILD_INTERFACE:${HEXSWARM_GROUND_WORLD_INCLUDE}>)
 target_link_libraries(hexswarm_world
-  PUBLIC hexswarm::core hexswarm::scenario
+  PUBLIC hexswarm::core hexswarm::scenario hexswarm::app
   PRIVATE nlohmann_json::nlohmann_json fmt::fmt hexswarm::warnings)

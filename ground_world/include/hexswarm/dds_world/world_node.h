@@ -15,12 +15,15 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <ostream>
+#include <string>
 #include <vector>
 
 #include "hexswarm/node/run_config.h"
 #include "hexswarm/transport/world_link.h"
 #include "hexswarm/world/link_failures.h"
 #include "hexswarm/world/run_metrics.h"
+#include "hexswarm/world/run_observer.h"
 #include "hexswarm/world/world.h"
 #include "hexswarm/world/world_run.h"
 
@@ -37,6 +40,11 @@ struct WorldNodeOptions {
   // (world_checkpoint.h); with `resume`, the run starts from it if it exists.
   std::string checkpoint_file;
   bool resume = false;
+  // While agents are awaited, who is missing is said here every few seconds
+  // (nullptr: silent); `start_hint` (e.g. how to start an agent by hand)
+  // follows the list, and ends the timeout's message.
+  std::ostream* log = nullptr;
+  std::string start_hint;
 };
 
 // Timings of a run, for the benchmarks.
@@ -62,6 +70,10 @@ class WorldNode {
   RunMetrics Run(const std::function<bool()>& should_stop,
                  const std::function<void()>& before_end = {});
   const WorldNodeStats& stats() const { return stats_; }
+  int max_steps() const { return max_steps_; }
+  int free_cells() const { return world_->free_cells(); }
+  // Told about every step and the end (not owned; must outlive Run).
+  void AddObserver(RunObserver* observer) { observers_.push_back(observer); }
 
  private:
   void WaitForAgents(const std::function<bool()>& should_stop);
@@ -84,6 +96,8 @@ class WorldNode {
   std::vector<std::uint64_t> dropped_;   // latest cumulative report, per drone
   TrafficStats traffic_;
   WorldNodeStats stats_;
+  std::vector<char> link_up_;  // this step's
+  std::vector<RunObserver*> observers_;
 };
 
 }  // namespace hexswarm
