@@ -20,6 +20,10 @@ TEST(Cli, DefaultRunPrintsASummary) {
   EXPECT_NE(r.out.find("whrnn-src on a 40x40 hex grid"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("25 drones"), std::string::npos);
   EXPECT_NE(r.out.find("full coverage in"), std::string::npos);
+  // Both measures per free cell, each named: mean visits and the paper's
+  // re-explored cells (redundant visits / free cells).
+  EXPECT_NE(r.out.find("visits on average, "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" re-explored (the paper's measure), "), std::string::npos) << r.out;
 }
 
 TEST(Cli, JsonHasEveryMetricAndTheParameters) {
@@ -28,16 +32,21 @@ TEST(Cli, JsonHasEveryMetricAndTheParameters) {
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key :
        {"finished", "steps", "free_cells", "unvisited_cells", "total_visits",
-        "redundant_visits", "mean_visits_per_cell", "max_visits", "steps_to_90pct",
+        "redundant_visits", "mean_visits_per_cell", "reexplored_per_cell", "max_visits", "steps_to_90pct",
         "path_length", "messages", "bytes", "trajectory_hash", "params"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["path_length"]["per_drone"].size(), 5u);
   EXPECT_TRUE(j["messages"].contains("short_range"));
   EXPECT_TRUE(j["bytes"].contains("long_range"));
-  EXPECT_EQ(j["params"]["width"], "20");
-  EXPECT_EQ(j["params"]["seed"], "3");
+  EXPECT_EQ(j["params"]["width"], 20);
+  EXPECT_EQ(j["params"]["seed"], 3);
+  EXPECT_EQ(j["params"]["algorithm"], "whrnn-src");
+  EXPECT_EQ(j["params"]["relay"], true);
+  EXPECT_TRUE(j["params"]["obstacles"].is_number_float()) << j["params"];
   EXPECT_EQ(j["unvisited_cells"], 0);
+  EXPECT_DOUBLE_EQ(j["reexplored_per_cell"].get<double>(),
+                   j["redundant_visits"].get<double>() / j["free_cells"].get<double>());
 }
 
 TEST(Cli, StepLimitEndsTheRunUnfinished) {

@@ -1,11 +1,35 @@
 #include "hexswarm/world/metrics_report.h"
 
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "hexswarm/scenario/scenario_loader.h"
 
 namespace hexswarm {
+namespace {
+
+// A scenario value as JSON of its own type: the loader's text of a number is
+// a number, of a flag a boolean, anything else (names) a string.
+nlohmann::ordered_json Typed(const std::string& text) {
+  if (text == "true" || text == "false") return text == "true";
+  char* end = nullptr;
+  errno = 0;
+  const long long i = std::strtoll(text.c_str(), &end, 10);
+  if (errno == 0 && !text.empty() && *end == '\0') return i;
+  errno = 0;
+  const unsigned long long u = std::strtoull(text.c_str(), &end, 10);
+  if (errno == 0 && !text.empty() && text[0] != '-' && *end == '\0') return u;
+  const double d = std::strtod(text.c_str(), &end);
+  if (!text.empty() && *end == '\0' && std::isfinite(d)) return d;
+  return text;
+}
+
+}  // namespace
 
 std::string MetricsToJson(const RunMetrics& m) {
   nlohmann::ordered_json j;
@@ -18,6 +42,7 @@ std::string MetricsToJson(const RunMetrics& m) {
   j["total_visits"] = m.total_visits;
   j["redundant_visits"] = m.redundant_visits;
   j["mean_visits_per_cell"] = m.mean_visits_per_cell;
+  j["reexplored_per_cell"] = static_cast<double>(m.redundant_visits) / std::max(1, m.free_cells);
   j["max_visits"] = m.max_visits;
   j["steps_to_90pct"] = m.steps_to_90pct;
   j["path_length"] = {{"per_drone", m.path_length}, {"total", m.path_length_total}};
@@ -31,7 +56,7 @@ std::string MetricsToJson(const RunMetrics& m) {
   j["refused_moves"] = m.refused_moves;
   j["trajectory_hash"] = HashToString(m.trajectory_hash);
   nlohmann::ordered_json params;
-  for (const auto& [key, value] : DescribeScenario(m.scenario)) params[key] = value;
+  for (const auto& [key, value] : DescribeScenario(m.scenario)) params[key] = Typed(value);
   j["params"] = params;
   return j.dump(2);
 }
@@ -51,9 +76,10 @@ std::string MetricsSummary(const RunMetrics& m) {
                        m.steps, m.unvisited_cells, m.free_cells);
   }
   out += fmt::format(
-      "{} free cells, {} visits: {} redundant, {:.3f} per cell on average, {} at most\n",
+      "{} free cells, {} visits: {} redundant; per free cell: {:.3f} visits on average, {:.3f} "
+      "re-explored (the paper's measure), {} at most\n",
       m.free_cells, m.total_visits, m.redundant_visits, m.mean_visits_per_cell,
-      m.max_visits);
+      static_cast<double>(m.redundant_visits) / std::max(1, m.free_cells), m.max_visits);
   out += fmt::format(
       "path length {} in total; messages: {} short range ({:.1f} kB), {} long range "
       "({:.1f} kB)\n",
