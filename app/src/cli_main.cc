@@ -19,9 +19,7 @@ int ParseAndRun(const char* program, CLI::App* app, int argc, char** argv,
                 const std::function<int()>& body) {
   try {
     app->parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app->exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
+  } catch (const CLI::Success& e) {  // --help, --help-all, --version
     return app->exit(e);
   } catch (const CLI::ParseError& e) {
     app->exit(e);

@@ -17,6 +17,7 @@
 
 #include "hexswarm/app/cli_main.h"
 #include "hexswarm/app/stop_token.h"
+#include "hexswarm/app/version.h"
 #include "hexswarm/core/errors.h"
 #include "hexswarm/core/grid.h"
 #include "hexswarm/node/agent_node.h"
@@ -126,6 +127,9 @@ int RunAgent(const AgentFlags& flags, const hexswarm::StopToken& stop) {
 int main(int argc, char** argv) {
   const hexswarm::StopToken stop;  // before any thread starts
   CLI::App app{"hexswarm drone_agent: one drone over DDS (Fast DDS or Cyclone DDS)"};
+  app.set_version_flag("--version", [] {
+    return hexswarm::VersionLine("drone_agent", hexswarm::AvailableVendors());
+  });
   AgentFlags flags;
   flags.naming.qos_dir = hexswarm::DefaultQosDir();
   app.add_option("--dds", flags.dds, "fastdds or cyclonedds (default: $HEXSWARM_DDS)");

@@ -26,6 +26,14 @@ TEST(Cli, DefaultRunPrintsASummary) {
   EXPECT_NE(r.out.find(" re-explored (the paper's measure), "), std::string::npos) << r.out;
 }
 
+TEST(Cli, VersionNamesTheRevisionAndTheVendorsBuilt) {
+  const Result r = RunGroundWorld("--version");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out.rfind("ground_world 0.", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find(" (git "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("); DDS vendors built: "), std::string::npos) << r.out;
+}
+
 TEST(Cli, JsonHasEveryMetricAndTheParameters) {
   const Result r = RunGroundWorld("run --json --width 20 --height 20 --drones 5 --seed 3");
   ASSERT_EQ(r.code, 0) << r.out;

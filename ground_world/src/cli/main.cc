@@ -9,6 +9,8 @@
 #include "doctor_command.h"
 #include "hexswarm/app/cli_main.h"
 #include "hexswarm/app/stop_token.h"
+#include "hexswarm/app/version.h"
+#include "hexswarm/transport/transport_factory.h"
 #include "hexswarm/core/errors.h"
 #include "drill_command.h"
 #include "launch_command.h"
@@ -22,6 +24,9 @@ int main(int argc, char** argv) {
   const hexswarm::StopToken stop;  // before any thread starts
   CLI::App app{"hexswarm ground_world: simulate, launch and evaluate drone swarms"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", [] {
+    return hexswarm::VersionLine("ground_world", hexswarm::AvailableVendors());
+  });
   std::vector<hexswarm::cli::Command> commands;
   commands.push_back(hexswarm::cli::MakeRunCommand(&app));
   commands.push_back(hexswarm::cli::MakeSweepCommand(&app));
