@@ -12,7 +12,7 @@ target_include_directories(hexswarm_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/test
 target_compile_definitions(hexswarm_cli_tests PRIVATE
   GROUND_WORLD_BIN="$<TARGET_FILE:ground_world>")
 target_link_libraries(hexswarm_cli_tests PRIVATE
-  nlohmann_json::nlohmann_json GTest::gtest_main hexswarm::warnings)
+  hexswarm::app nlohmann_json::nlohmann_json GTest::gtest_main hexswarm::warnings)
 add_dependencies(hexswarm_cli_tests ground_world)
 gtest_discover_tests(hexswarm_cli_tests PROPERTIES LABELS integration)
 
@@ -20,6 +20,6 @@ add_executable(hexswarm_sweep_tests sweep_test.cc)
 target_include_directories(hexswarm_sweep_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(hexswarm_sweep_tests PRIVATE
   GROUND_WORLD_BIN="$<TARGET_FILE:ground_world>")
-target_link_libraries(hexswarm_sweep_tests PRIVATE GTest::gtest_main hexswarm::warnings)
+target_link_libraries(hexswarm_sweep_tests PRIVATE hexswarm::app GTest::gtest_main hexswarm::warnings)
 add_dependencies(hexswarm_sweep_tests ground_world)
 gtest_discover_tests(hexswarm_sweep_tests PROPERTIES LABELS integration)

@@ -1,11 +1,8 @@
 // ground_world sweep end to end on the tiny preset: the CSV, resume, shards
 // and merge, the figures and the map pictures.
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -54,7 +51,7 @@ std::vector<std::string> Fields(const std::string& line) {
 bool HaveMatplotlib() {
   const char* env = std::getenv("HEXSWARM_PYTHON");
   const std::string python = env && *env ? env : (fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3");
-  return std::system((python + " -c 'import matplotlib, numpy, scipy' >/dev/null 2>&1").c_str()) == 0;
+  return hexswarm::testing::RunCommand(python + " -c 'import matplotlib, numpy, scipy'").code == 0;
 }
 
 class SweepTest : public ::testing::Test {

@@ -3,7 +3,7 @@
 
 add_library(hexswarm_launch_test_support STATIC launch_support.cc)
 target_include_directories(hexswarm_launch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hexswarm_launch_test_support PRIVATE hexswarm::warnings)
+target_link_libraries(hexswarm_launch_test_support PUBLIC hexswarm::app PRIVATE hexswarm::warnings)
 
 add_executable(inbox_gatherer_test inbox_gatherer_test.cc)
 target_link_libraries(inbox_gatherer_test PRIVATE

@@ -1,16 +1,15 @@
 #include "launch_support.h"
 
 #include <dirent.h>
-#include <fcntl.h>
-#include <poll.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <fstream>
 #include <functional>
 #include <iterator>
 #include <thread>
+
+#include "hexswarm/app/process.h"
 
 namespace hexswarm::testing {
 
@@ -22,59 +21,23 @@ Naming NamingFor(const std::string& test_name) {
 }
 
 Started Spawn(const std::vector<std::string>& argv) {
-  int out[2];
-  int err[2];
-  if (pipe(out) != 0 || pipe(err) != 0) return {};
-  const pid_t pid = fork();
-  if (pid == 0) {
-    dup2(out[1], 1);
-    dup2(err[1], 2);
-    close(out[0]);
-    close(err[0]);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  close(out[1]);
-  close(err[1]);
-  return Started{pid, out[0], err[0]};
+  process::Spec spec;
+  spec.argv = argv;
+  spec.out = spec.err = process::Sink::Pipe();
+  const process::Started child = process::Start(spec);
+  return Started{child.pid, child.out_fd, child.err_fd};
 }
 
 Finished Collect(const Started& child, std::chrono::seconds timeout) {
+  const process::Captured c = process::Collect({child.pid, child.out_fd, child.err_fd}, timeout);
   Finished f;
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  pollfd fds[2] = {{child.out_fd, POLLIN, 0}, {child.err_fd, POLLIN, 0}};
-  std::string* sinks[2] = {&f.out, &f.err};
-  int open_fds = 2;
-  bool killed = false;
-  while (open_fds > 0) {
-    if (!killed && std::chrono::steady_clock::now() > deadline) {
-      kill(child.pid, SIGKILL);
-      killed = true;
-    }
-    if (poll(fds, 2, 100) < 0) break;
-    for (int i = 0; i < 2; ++i) {
-      if (fds[i].fd < 0 || (fds[i].revents & (POLLIN | POLLHUP)) == 0) continue;
-      char buf[4096];
-      const ssize_t n = read(fds[i].fd, buf, sizeof(buf));
-      if (n > 0) {
-        sinks[i]->append(buf, static_cast<std::size_t>(n));
-      } else {
-        close(fds[i].fd);
-        fds[i].fd = -1;
-        --open_fds;
-      }
-    }
-  }
-  int status = 0;
-  waitpid(child.pid, &status, 0);
-  if (WIFEXITED(status)) {
-    f.exited = !killed;
-    f.exit_code = WEXITSTATUS(status);
-  } else if (WIFSIGNALED(status)) {
-    f.signal = WTERMSIG(status);
+  f.out = c.out;
+  f.err = c.err;
+  if (c.status && c.status->exited) {
+    f.exited = true;
+    f.exit_code = c.status->code;
+  } else {
+    f.signal = c.status ? c.status->signal : SIGKILL;  // nullopt: killed at the timeout
   }
   return f;
 }

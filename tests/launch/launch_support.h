@@ -1,6 +1,7 @@
 // Helpers of the launcher tests: run a command with its output captured
-// (bounded), find processes by a word of their command line (/proc), and give
-// each test its own DDS domains and run name.
+// (bounded; the process helper, hexswarm/app/process.h), find processes by a
+// word of their command line (/proc), and give each test its own DDS domains
+// and run name.
 #ifndef HEXSWARM_TESTS_LAUNCH_LAUNCH_SUPPORT_H_
 #define HEXSWARM_TESTS_LAUNCH_LAUNCH_SUPPORT_H_
 

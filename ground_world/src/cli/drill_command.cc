@@ -11,6 +11,7 @@
 #include "hexswarm/drill/drill_report.h"
 #include "hexswarm/drill/drill_runner.h"
 #include "hexswarm/drill/drill_spec.h"
+#include "hexswarm/app/process.h"
 #include "hexswarm/core/errors.h"
 
 namespace hexswarm::cli {
@@ -31,11 +32,8 @@ int RunDrillCommand(DrillFlags flags, const StopToken& stop) {
   if (o.probe.empty()) o.probe = paths.probe;
   if (o.qos_file.empty()) o.qos_file = paths.qos_file;
   if (o.drone_agent.empty()) o.drone_agent = paths.drone_agent;
-  if (o.ground_world.empty()) {
-    char self[4096] = {};
-    const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
-    o.ground_world = n > 0 ? std::string(self, static_cast<std::size_t>(n)) : "ground_world";
-  }
+  if (o.ground_world.empty()) o.ground_world = process::ExecutablePath();
+  if (o.ground_world.empty()) o.ground_world = "ground_world";
   if (o.run.empty()) o.run = "hx" + std::to_string(getpid() % 10000000);
   if (o.work_dir.empty()) o.work_dir = "/tmp/hexswarm-drill-" + o.run;
   if (geteuid() != 0) {

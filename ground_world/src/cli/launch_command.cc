@@ -2,25 +2,22 @@
 
 #include <unistd.h>
 
-#include <chrono>
+#include <algorithm>
 #include <iostream>
 #include <memory>
-#include <map>
 #include <string>
 #include <vector>
 
 #include "dds_run_flags.h"
-#include "hexswarm/dds_world/agent_processes.h"
-#include "hexswarm/dds_world/world_node.h"
 #include "hexswarm/core/errors.h"
-#include "hexswarm/transport/transport_factory.h"
+#include "hexswarm/dds_world/agent_processes.h"
+#include "hexswarm/dds_world/launch.h"
 #include "hexswarm/scenario/scenario_flags.h"
 
 namespace hexswarm::cli {
 namespace {
 
-// In a mixed fleet the world is on Fast DDS; agents alternate, even ids on
-// Fast DDS and odd ids on Cyclone DDS.
+// In a mixed fleet the world is on Fast DDS.
 constexpr char kMixed[] = "mixed";
 constexpr char kMixedWorldVendor[] = "fastdds";
 
@@ -32,16 +29,10 @@ struct LaunchOptions {
   std::string agent_bin;
 };
 
-std::string AgentVendor(const std::string& fleet, int id) {
-  if (fleet != kMixed) return fleet;
-  return id % 2 == 0 ? "fastdds" : "cyclonedds";
-}
-
 std::vector<std::string> AgentArgs(const LaunchOptions& o, const std::string& bin,
-                                   const std::string& vendor, const std::string& ids,
-                                   const RunNaming& naming) {
-  std::vector<std::string> a{bin,          "--dds",         vendor,
-                             "--id",       ids, "--mode",
+                                   const AgentGroup& group, const RunNaming& naming) {
+  std::vector<std::string> a{bin,          "--dds",         group.vendor,
+                             "--id",       group.ids,       "--mode",
                              o.dds.mode,   "--domain-base", std::to_string(naming.domain_base),
                              "--run-name", naming.run_name, "--qos-dir",
                              naming.qos_dir};
@@ -60,27 +51,8 @@ std::vector<std::string> AgentArgs(const LaunchOptions& o, const std::string& bi
   return a;
 }
 
-// The agent processes: (vendor, "id,id,...") with up to `per_process` drones
-// of one vendor each, in id order.
-std::vector<std::pair<std::string, std::string>> AgentGroups(const std::string& fleet,
-                                                             int drones, int per_process) {
-  std::vector<std::pair<std::string, std::string>> groups;
-  std::map<std::string, std::pair<std::size_t, int>> open;  // vendor -> (group, size)
-  for (int id = 0; id < drones; ++id) {
-    const std::string vendor = AgentVendor(fleet, id);
-    auto it = open.find(vendor);
-    if (it == open.end() || it->second.second >= per_process) {
-      groups.emplace_back(vendor, std::to_string(id));
-      open[vendor] = {groups.size() - 1, 1};
-    } else {
-      groups[it->second.first].second += "," + std::to_string(id);
-      ++it->second.second;
-    }
-  }
-  return groups;
-}
-
-int Launch(LaunchOptions options, const StopToken& stop) {
+// Everything checked and named before anything starts.
+LaunchPlan Plan(LaunchOptions options) {
   if (options.per_process < 1) {
     throw ConfigError("agents-per-process", std::to_string(options.per_process), "at least 1");
   }
@@ -92,64 +64,47 @@ int Launch(LaunchOptions options, const StopToken& stop) {
     }
     options.scenario.values["drones"] = std::to_string(options.agents);
   }
-  const Scenario scenario = LoadFromFlags(options.scenario);
-  const WorldNodeOptions world_options = WorldOptionsFrom(options.dds);
+  LaunchPlan plan;
+  plan.scenario = LoadFromFlags(options.scenario);
+  plan.world = WorldOptionsFrom(options.dds);
+  plan.timeout_s = options.dds.timeout_s;
   std::string fleet = options.dds.dds;
-  std::string world_vendor;
   if (fleet == kMixed) {
     CheckedVendor("fastdds");
     CheckedVendor("cyclonedds");
-    world_vendor = kMixedWorldVendor;
+    plan.world_vendor = kMixedWorldVendor;
   } else {
-    fleet = world_vendor = CheckedVendor(fleet);
+    fleet = plan.world_vendor = CheckedVendor(fleet);
   }
   const std::string bin = FindDroneAgent(options.agent_bin);
-  RunNaming naming = options.dds.naming;
-  if (naming.domain_base < 0) naming.domain_base = DomainBaseFor(static_cast<int>(getpid()));
-  if (naming.run_name.empty()) naming.run_name = "hx" + std::to_string(getpid());
+  plan.naming = options.dds.naming;
+  if (plan.naming.domain_base < 0) plan.naming.domain_base = DomainBaseFor(static_cast<int>(getpid()));
+  if (plan.naming.run_name.empty()) plan.naming.run_name = "hx" + std::to_string(getpid());
+  for (const AgentGroup& g : AgentGroups(fleet, plan.scenario.drones, options.per_process)) {
+    plan.agents.push_back(AgentArgs(options, bin, g, plan.naming));
+  }
+  return plan;
+}
 
-  auto link = CreateWorldAgentLink(world_vendor, MakeRunConfig(naming, -1));
-  WorldNode world(scenario, link.get(), world_options);
-  AgentProcesses agents;  // torn down on every way out of this scope
-  for (const auto& [vendor, ids] : AgentGroups(fleet, scenario.drones, options.per_process)) {
-    agents.Start(AgentArgs(options, bin, vendor, ids, naming));
-  }
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::seconds(options.dds.timeout_s);
-  std::string failure;
-  std::vector<long> rss;
-  const auto should_stop = [&] {
-    if (failure.empty()) failure = agents.PollFailure();
-    return stop.stopped() || !failure.empty() ||
-           (options.dds.timeout_s > 0 && std::chrono::steady_clock::now() > deadline);
-  };
-  const auto before_end = [&] {
-    for (const pid_t pid : agents.pids()) rss.push_back(ResidentKb(pid));
-  };
-  RunMetrics metrics;
-  try {
-    metrics = world.Run(should_stop, before_end);
-  } catch (const TransportError& e) {
-    agents.Shutdown(std::chrono::milliseconds(0), std::chrono::milliseconds(2000));
-    if (stop.stopped()) throw InterruptedError("interrupted; agents stopped", stop.signal());
-    throw TransportError(failure.empty() ? std::string(e.what()) : e.what() + ("; " + failure));
-  }
-  const int signalled = agents.Shutdown(std::chrono::milliseconds(5000),
-                                        std::chrono::milliseconds(2000));
-  PrintRun(options.dds, metrics, world.stats());
-  if (options.dds.bench && !rss.empty()) {
+int Launch(const LaunchOptions& options, const StopToken& stop) {
+  const LaunchPlan plan = Plan(options);
+  const LaunchResult r = RunLaunch(plan, stop);
+  PrintRun(options.dds, r.metrics, r.stats);
+  if (options.dds.bench && !r.agent_rss_kb.empty()) {
     long max_kb = 0;
     long sum_kb = 0;
-    for (const long kb : rss) {
+    for (const long kb : r.agent_rss_kb) {
       max_kb = std::max(max_kb, kb);
       sum_kb += kb;
     }
-    std::cerr << "bench: agent process VmRSS kB mean " << sum_kb / static_cast<long>(rss.size())
-              << " max " << max_kb << " (" << rss.size() << " processes, " << scenario.drones
+    std::cerr << "bench: agent process VmRSS kB mean "
+              << sum_kb / static_cast<long>(r.agent_rss_kb.size()) << " max " << max_kb << " ("
+              << r.agent_rss_kb.size() << " processes, " << plan.scenario.drones
               << " drones); world VmRSS kB " << ResidentKb(getpid()) << "\n";
   }
-  if (signalled > 0) {
-    std::cerr << "ground_world: " << signalled << " agent processes had to be signalled at the end\n";
+  if (r.signalled > 0) {
+    std::cerr << "ground_world: " << r.signalled
+              << " agent processes had to be signalled at the end\n";
   }
   return ExitCode::kOk;
 }

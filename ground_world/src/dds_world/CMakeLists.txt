@@ -3,8 +3,10 @@
 add_library(hexswarm_dds_world
   world_node.cc
   agent_processes.cc
+  launch.cc
 )
 add_library(hexswarm::dds_world ALIAS hexswarm_dds_world)
 target_link_libraries(hexswarm_dds_world
-  PUBLIC hexswarm::world hexswarm::agent_node
-  PRIVATE hexswarm::warnings)
+  PUBLIC hexswarm::world hexswarm::agent_node hexswarm::app
+  PRIVATE hexswarm::transport_dds
+    hexswarm::warnings)

@@ -1,16 +1,13 @@
 #include "hexswarm/dds_world/agent_processes.h"
 
 #include <signal.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <thread>
 
+#include "hexswarm/app/process.h"
 #include "hexswarm/core/errors.h"
 
 namespace hexswarm {
@@ -18,71 +15,34 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string Describe(pid_t pid, int status) {
-  if (WIFSIGNALED(status)) {
-    return "agent process " + std::to_string(pid) + " killed by signal " +
-           std::to_string(WTERMSIG(status));
-  }
-  return "agent process " + std::to_string(pid) + " exited with code " +
-         std::to_string(WEXITSTATUS(status));
-}
-
 bool Executable(const std::string& path) { return access(path.c_str(), X_OK) == 0; }
-
-std::string SelfDir() {
-  char buf[4096];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
-  if (n <= 0) return ".";
-  std::string path(buf, static_cast<std::size_t>(n));
-  const auto slash = path.rfind('/');
-  return slash == std::string::npos ? "." : path.substr(0, slash);
-}
 
 }  // namespace
 
 AgentProcesses::~AgentProcesses() { Shutdown(std::chrono::milliseconds(0), std::chrono::milliseconds(2000)); }
 
 void AgentProcesses::Start(const std::vector<std::string>& argv) {
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const pid_t parent = getpid();
-  const pid_t pid = fork();
-  if (pid < 0) throw Error(std::string("fork: ") + std::strerror(errno));
-  if (pid == 0) {
-    // The child: its own group (not the terminal's, so Ctrl-C reaches only
-    // the launcher, which tears down), dies with the launcher.
-    setpgid(0, group_);
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (getppid() != parent) _exit(1);  // the launcher died before prctl
-    sigset_t none;
-    sigemptyset(&none);
-    sigprocmask(SIG_SETMASK, &none, nullptr);
-    // The launcher's stdout carries its summary or JSON alone: whatever an
-    // agent or its DDS vendor prints (Fast DDS logs to stdout) goes to stderr.
-    dup2(STDERR_FILENO, STDOUT_FILENO);
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  setpgid(pid, group_);  // also here: no race with the first kill
+  process::Spec spec;
+  spec.argv = argv;
+  // Its own group (not the terminal's, so Ctrl-C reaches only the launcher,
+  // which tears down); it dies with the launcher. The launcher's stdout
+  // carries its summary or JSON alone: whatever an agent or its DDS vendor
+  // prints goes to stderr.
+  spec.process_group = group_;
+  spec.die_with_parent = true;
+  spec.out = process::Sink::ToStderr();
+  const pid_t pid = process::Start(spec).pid;
   if (group_ == 0) group_ = pid;
   pids_.push_back(pid);
-  exited_.push_back(0);
-  status_.push_back(0);
+  status_.emplace_back();
 }
 
 int AgentProcesses::ReapAll() {
   int running = 0;
   for (std::size_t i = 0; i < pids_.size(); ++i) {
-    if (exited_[i]) continue;
-    int status = 0;
-    const pid_t r = waitpid(pids_[i], &status, WNOHANG);
-    if (r == pids_[i] || (r < 0 && errno == ECHILD)) {
-      exited_[i] = 1;
-      status_[i] = status;
-    } else {
-      ++running;
-    }
+    if (status_[i]) continue;
+    status_[i] = process::Poll(pids_[i]);
+    if (!status_[i]) ++running;
   }
   return running;
 }
@@ -90,14 +50,16 @@ int AgentProcesses::ReapAll() {
 std::string AgentProcesses::PollFailure() {
   ReapAll();
   for (std::size_t i = 0; i < pids_.size(); ++i) {
-    if (exited_[i] && status_[i] != 0) return Describe(pids_[i], status_[i]);
+    if (status_[i] && status_[i]->ExitCode() != 0) {
+      return "agent process " + std::to_string(pids_[i]) + " " + status_[i]->Describe();
+    }
   }
   return "";
 }
 
 void AgentProcesses::SignalAll(int signo) {
   for (std::size_t i = 0; i < pids_.size(); ++i) {
-    if (!exited_[i]) kill(pids_[i], signo);
+    if (!status_[i]) kill(pids_[i], signo);
   }
 }
 
@@ -113,11 +75,7 @@ int AgentProcesses::Shutdown(std::chrono::milliseconds wait, std::chrono::millis
   if (ReapAll() > 0) {
     SignalAll(SIGKILL);
     for (std::size_t i = 0; i < pids_.size(); ++i) {
-      if (exited_[i]) continue;
-      int status = 0;
-      waitpid(pids_[i], &status, 0);
-      exited_[i] = 1;
-      status_[i] = status;
+      if (!status_[i]) status_[i] = process::Wait(pids_[i]);
     }
   }
   return signalled;
@@ -136,7 +94,7 @@ std::string FindDroneAgent(const std::string& flag) {
     }
     return env;
   }
-  const std::string dir = SelfDir();
+  const std::string dir = process::ExecutableDir();
   for (const std::string& candidate : {dir + "/drone_agent", dir + "/../drone_agent/drone_agent"}) {
     if (Executable(candidate)) return candidate;
   }

@@ -5,7 +5,6 @@ add_library(hexswarm_drill
   drill_spec.cc
   rtps_ports.cc
   fault_commands.cc
-  child_process.cc
   host_tool.cc
   probe_analysis.cc
   drill_runner.cc

@@ -9,7 +9,6 @@
 #include <random>
 #include <sstream>
 
-#include "child_process.h"
 #include "hexswarm/drill/fault_commands.h"
 #include "hexswarm/transport/qos_loader.h"
 #include "host_tool.h"
@@ -117,7 +116,7 @@ class Runner {
       if (Swarm()) t = std::min(t, Now() + 0.2);
       if (!WaitUntil(t)) return;
       if (t >= spec_.duration_s) break;
-      if (Swarm() && pids_["world"] > 0 && WaitChild(pids_["world"], std::chrono::milliseconds(0))) {
+      if (Swarm() && pids_["world"] > 0 && process::WaitFor(pids_["world"], std::chrono::milliseconds(0))) {
         pids_["world"] = 0;
         world_ended_ = true;
         break;
@@ -143,8 +142,8 @@ class Runner {
                                  : std::chrono::duration_cast<std::chrono::milliseconds>(end_deadline - now);
     };
     if (Swarm() && pids_["world"] > 0) {
-      const auto status = WaitChild(pids_["world"], std::chrono::seconds(30));
-      if (!status) KillChild(pids_["world"]);
+      const auto status = process::WaitFor(pids_["world"], std::chrono::seconds(30));
+      if (!status) process::Kill(pids_["world"]);
       pids_["world"] = 0;
       world_ended_ = status.has_value();
     }
@@ -160,15 +159,16 @@ class Runner {
       }
       for (auto& [host, pid] : *pids) {
         if (pid <= 0) continue;
-        const auto status = WaitChild(pid, left());
+        const auto status = process::WaitFor(pid, left());
         if (!status) {
           tool_.Kill(host);
-          KillChild(pid);
+          process::Kill(pid);
         }
         pid = 0;
         if (Swarm() && pids == &probe_pids_) continue;
-        if (!status || *status != 0) {
-          const std::string why = status ? "exited with status " + std::to_string(*status) : "did not stop";
+        if (!status || status->ExitCode() != 0) {
+          const std::string why =
+              status ? "exited with status " + std::to_string(status->ExitCode()) : "did not stop";
           if (!result_->error.empty()) result_->error += "; ";
           result_->error += "the " + std::string(Swarm() ? "agent" : "probe") + " on " + host + " " + why +
                             " (see " + options_.work_dir + "/" + host + (Swarm() ? "" : ".probe") + ".log)";
@@ -195,9 +195,9 @@ class Runner {
     std::vector<std::string> argv = {options_.ground_world, "run", "--json"};
     for (const auto& a : ScenarioArgs()) argv.push_back(a);
     const std::string out = options_.work_dir + "/baseline.json";
-    const pid_t pid = StartChild(argv, options_.work_dir + "/baseline.log", "", out);
-    const auto status = WaitChild(pid, std::chrono::seconds(120));
-    if (!status) KillChild(pid);
+    const pid_t pid = process::Start(LoggedCommand(argv, options_.work_dir + "/baseline.log", "", out)).pid;
+    const auto status = process::WaitFor(pid, std::chrono::seconds(120));
+    if (!status) process::Kill(pid);
     std::ifstream file(out);
     std::stringstream text;
     text << file.rdbuf();
@@ -258,7 +258,7 @@ class Runner {
     for (const auto& c : commands) {
       const int rc = tool_.InNetns(c);
       if (rc != 0) {
-        throw Error("drill: on host " + c.host + ", '" + ShellQuote(c.argv) + "' failed (exit " +
+        throw Error("drill: on host " + c.host + ", '" + process::ShellQuote(c.argv) + "' failed (exit " +
                     std::to_string(rc) + "); input:\n" + c.input + "see " + tool_.log_path());
       }
     }
@@ -276,7 +276,7 @@ class Runner {
         for (auto* pids : {&pids_, &probe_pids_}) {
           pid_t& pid = (*pids)[h];
           if (pid <= 0) continue;
-          if (!WaitChild(pid, std::chrono::seconds(5))) KillChild(pid);
+          if (!process::WaitFor(pid, std::chrono::seconds(5))) process::Kill(pid);
           pid = 0;
         }
       }
@@ -286,7 +286,7 @@ class Runner {
       // kill -9; at `until` it starts again from its last checkpoint.
       tool_.Kill("world");
       if (pids_["world"] > 0) {
-        if (!WaitChild(pids_["world"], std::chrono::seconds(5))) KillChild(pids_["world"]);
+        if (!process::WaitFor(pids_["world"], std::chrono::seconds(5))) process::Kill(pids_["world"]);
         pids_["world"] = 0;
       }
       return;
@@ -344,7 +344,7 @@ class Runner {
       for (auto& [host, pid] : *pids) {
         if (pid > 0) {
           tool_.Kill(host);
-          KillChild(pid);
+          process::Kill(pid);
           pid = 0;
         }
       }

@@ -3,10 +3,27 @@
 #include <fstream>
 #include <sstream>
 
-#include "child_process.h"
 #include "hexswarm/core/errors.h"
 
 namespace hexswarm::drill {
+namespace {
+
+int RunChild(const std::vector<std::string>& argv, const std::string& input,
+             const std::string& log_path) {
+  return process::Run(LoggedCommand(argv, log_path, input));
+}
+
+}  // namespace
+
+process::Spec LoggedCommand(const std::vector<std::string>& argv, const std::string& log_path,
+                            const std::string& input, const std::string& stdout_path) {
+  process::Spec spec;
+  spec.argv = argv;
+  spec.input = input;
+  spec.err = log_path.empty() ? process::Sink::Null() : process::Sink::Append(log_path);
+  spec.out = stdout_path.empty() ? spec.err : process::Sink::Truncate(stdout_path);
+  return spec;
+}
 
 HostTool::HostTool(std::string tool, std::string run, std::string dir)
     : tool_(std::move(tool)), run_(std::move(run)), dir_(std::move(dir)), log_(dir_ + "/hosts.log") {}
@@ -21,7 +38,7 @@ void HostTool::Up(const std::vector<std::string>& hosts, const std::string& disc
   auto argv = Verb("up");
   argv.insert(argv.end(), {"--hosts", list, "--dir", dir_, "--discovery", discovery});
   if (RunChild(argv, "", log_) != 0) {
-    throw Error("drill: '" + ShellQuote(argv) + "' failed; see " + log_);
+    throw Error("drill: '" + process::ShellQuote(argv) + "' failed; see " + log_);
   }
   std::ifstream tsv(dir_ + "/hosts.tsv");
   std::string line;
@@ -65,7 +82,7 @@ pid_t HostTool::Start(const std::string& host, const std::vector<std::string>& a
   full.push_back(host);
   full.push_back("--");
   full.insert(full.end(), argv.begin(), argv.end());
-  return StartChild(full, log_path, "", stdout_path);
+  return process::Start(LoggedCommand(full, log_path, "", stdout_path)).pid;
 }
 
 void HostTool::Kill(const std::string& host) {

@@ -15,9 +15,15 @@
 #include <string>
 #include <vector>
 
+#include "hexswarm/app/process.h"
 #include "hexswarm/drill/fault_commands.h"
 
 namespace hexswarm::drill {
+
+// A drill's child process: argv with `input` on its stdin, its stdout and
+// stderr appended to log_path ("" = discarded), or stdout to stdout_path.
+process::Spec LoggedCommand(const std::vector<std::string>& argv, const std::string& log_path,
+                            const std::string& input = "", const std::string& stdout_path = "");
 
 class HostTool {
  public:

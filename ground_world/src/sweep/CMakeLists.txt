@@ -15,4 +15,5 @@ target_compile_definitions(hexswarm_sweep PRIVATE
 find_package(Threads REQUIRED)
 target_link_libraries(hexswarm_sweep
   PUBLIC hexswarm::sim
-  PRIVATE hexswarm::scenario nlohmann_json::nlohmann_json Threads::Threads hexswarm::warnings)
+  PRIVATE hexswarm::scenario hexswarm::app nlohmann_json::nlohmann_json Threads::Threads
+    hexswarm::warnings)

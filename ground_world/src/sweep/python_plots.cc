@@ -1,15 +1,9 @@
 #include "hexswarm/sweep/python_plots.h"
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <csignal>
-#include <cstdio>
 #include <cstdlib>
-#include <iostream>
 #include <filesystem>
 
+#include "hexswarm/app/process.h"
 #include "hexswarm/core/errors.h"
 
 #ifndef HEXSWARM_PLOTS_DIR
@@ -21,31 +15,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Exit status of argv[0] run with argv; -1 if it could not be started.
+// The exit code of argv (127: not found); quiet: its output discarded.
 int Spawn(const std::vector<std::string>& argv, bool quiet) {
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  std::cout.flush();
-  std::cerr.flush();
-  std::fflush(nullptr);  // or the child would flush our buffers again
-  const pid_t pid = fork();
-  if (pid < 0) return -1;
-  if (pid == 0) {
-    sigset_t none;
-    sigemptyset(&none);
-    sigprocmask(SIG_SETMASK, &none, nullptr);
-    if (quiet) {
-      const int null = open("/dev/null", O_WRONLY);
-      dup2(null, STDOUT_FILENO);
-      dup2(null, STDERR_FILENO);
-    }
-    execvp(args[0], args.data());
-    _exit(127);
-  }
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  process::Spec spec;
+  spec.argv = argv;
+  if (quiet) spec.out = spec.err = process::Sink::Null();
+  return process::Run(spec);
 }
 
 }  // namespace

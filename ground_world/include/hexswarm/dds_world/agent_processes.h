@@ -8,8 +8,11 @@
 #include <sys/types.h>
 
 #include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "hexswarm/app/process.h"
 
 namespace hexswarm {
 
@@ -20,7 +23,7 @@ class AgentProcesses {
   AgentProcesses(const AgentProcesses&) = delete;
   AgentProcesses& operator=(const AgentProcesses&) = delete;
 
-  // Starts `argv[0]` with `argv`. Throws hexswarm::Error if fork fails.
+  // Starts `argv[0]` with `argv`. Throws hexswarm::Error if it cannot start.
   void Start(const std::vector<std::string>& argv);
 
   // Reaps children that exited; returns a description of the first one that
@@ -31,15 +34,14 @@ class AgentProcesses {
   int Shutdown(std::chrono::milliseconds wait, std::chrono::milliseconds grace);
 
   const std::vector<pid_t>& pids() const { return pids_; }
-  bool Running(std::size_t i) const { return !exited_[i]; }
+  bool Running(std::size_t i) const { return !status_[i]; }
 
  private:
   int ReapAll();  // returns how many are still running
   void SignalAll(int signo);
 
   std::vector<pid_t> pids_;
-  std::vector<char> exited_;
-  std::vector<int> status_;
+  std::vector<std::optional<process::Status>> status_;  // set once reaped
   pid_t group_ = 0;
 };
 
