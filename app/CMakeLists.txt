@@ -1,6 +1,7 @@
 # What every hexswarm program shares around its own work: the entry seam
 # (command line to exit code), the stop token (signals to a flag) and the
-# progress line of long work.
+# progress line of long work, the version and the process helper (fork, exec,
+# wait).
 
 find_package(Threads REQUIRED)
 add_library(hexswarm_app
@@ -9,6 +10,7 @@ add_library(hexswarm_app
   src/progress_line.cc
   src/version.cc
   ${CMAKE_CURRENT_BINARY_DIR}/generated/version_info.cc
+  src/process.cc
 )
 add_library(hexswarm::app ALIAS hexswarm_app)
 target_include_directories(hexswarm_app PUBLIC

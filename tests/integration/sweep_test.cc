@@ -1,11 +1,8 @@
 // ground_world sweep end to end on the tiny preset: the CSV, resume, shards
 // and merge, the figures and the map pictures.
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>

@@ -63,9 +63,8 @@ std::string CheckedVendor(const std::string& name) {
   }
 }
 
-std::unique_ptr<RunProgress> MakeProgress(const char* who, const WorldNode& world) {
-  return std::make_unique<RunProgress>(&std::cerr, IsTerminal(2), who, world.free_cells(),
-                                       world.max_steps());
+std::unique_ptr<RunProgress> MakeProgress(const char* who) {
+  return std::make_unique<RunProgress>(&std::cerr, IsTerminal(2), who);
 }
 
 void PrintRun(const DdsRunFlags& flags, const RunMetrics& m, const WorldNodeStats& s) {

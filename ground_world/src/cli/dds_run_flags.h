@@ -33,7 +33,7 @@ WorldNodeOptions WorldOptionsFrom(const DdsRunFlags& flags);
 std::string CheckedVendor(const std::string& name);
 
 // The progress line of a DDS run on stderr (`who`: "launch", "world").
-std::unique_ptr<RunProgress> MakeProgress(const char* who, const WorldNode& world);
+std::unique_ptr<RunProgress> MakeProgress(const char* who);
 
 // Prints the metrics like `ground_world run` (and the bench figures to stderr).
 void PrintRun(const DdsRunFlags& flags, const RunMetrics& metrics, const WorldNodeStats& stats);

@@ -44,7 +44,7 @@ int RunWorld(const WorldOptions& options, const StopToken& stop) {
   world_options.start_hint = StartHint(options, vendor);
   auto link = CreateWorldAgentLink(vendor, MakeRunConfig(options.dds.naming, -1));
   WorldNode world(scenario, link.get(), world_options);
-  const auto progress = MakeProgress("world", world);
+  const auto progress = MakeProgress("world");
   world.AddObserver(progress.get());
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::seconds(options.dds.timeout_s);

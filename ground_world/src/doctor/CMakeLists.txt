@@ -10,4 +10,4 @@ add_library(hexswarm::doctor ALIAS hexswarm_doctor)
 target_include_directories(hexswarm_doctor PUBLIC
   $<BUILD_INTERFACE:${HEXSWARM_GROUND_WORLD_INCLUDE}>)
 target_link_libraries(hexswarm_doctor
-  PRIVATE hexswarm::core hexswarm::drill nlohmann_json::nlohmann_json hexswarm::warnings)
+  PRIVATE hexswarm::core hexswarm::app nlohmann_json::nlohmann_json hexswarm::warnings)

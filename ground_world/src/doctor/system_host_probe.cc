@@ -3,12 +3,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
-#include "../drill/child_process.h"  // the drills' process helper
+#include "hexswarm/app/process.h"
 #include "hexswarm/core/errors.h"
 
 namespace hexswarm::doctor {
@@ -18,28 +16,22 @@ SystemHostProbe::SystemHostProbe(std::chrono::milliseconds timeout) : timeout_(t
 ProbeOutput SystemHostProbe::Run(const std::vector<std::string>& argv) {
   ProbeOutput out;
   if (argv.empty() || !Which(argv[0])) return out;
-  char path[] = "/tmp/hexswarm-doctor-XXXXXX";
-  const int fd = mkstemp(path);
-  if (fd < 0) return out;
-  close(fd);
+  process::Spec spec;
+  spec.argv = argv;
+  spec.input = "";  // never the terminal's stdin
+  spec.err_to_out = true;
   try {
-    const pid_t pid = drill::StartChild(argv, path);
-    const auto status = drill::WaitChild(pid, timeout_);
-    if (status) {
-      out.status = *status;
+    const process::Captured c = process::Capture(spec, timeout_);
+    out.text = c.out;
+    if (c.status) {
+      out.status = c.status->ExitCode();
     } else {
-      drill::KillChild(pid);
       out.status = 124;
+      out.text = "timed out after " + std::to_string(timeout_.count()) + " ms";
     }
   } catch (const Error& e) {
     out.text = e.what();
   }
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  out.text += text.str();
-  if (out.status == 124) out.text = "timed out after " + std::to_string(timeout_.count()) + " ms";
-  std::remove(path);
   return out;
 }
 

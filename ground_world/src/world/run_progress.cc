@@ -7,12 +7,13 @@
 
 namespace hexswarm {
 
-RunProgress::RunProgress(std::ostream* out, bool tty, std::string who, int free_cells,
-                         int max_steps, double plain_period)
-    : line_(out, tty, plain_period),
-      who_(std::move(who)),
-      free_cells_(free_cells),
-      max_steps_(max_steps) {}
+RunProgress::RunProgress(std::ostream* out, bool tty, std::string who, double plain_period)
+    : line_(out, tty, plain_period), who_(std::move(who)) {}
+
+void RunProgress::OnStart(const World& world, int max_steps) {
+  free_cells_ = world.free_cells();
+  max_steps_ = max_steps;
+}
 
 std::string RunProgress::Line(int step, int visited, int links_down) const {
   const double elapsed = line_.Elapsed();

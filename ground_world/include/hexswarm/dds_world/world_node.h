@@ -70,8 +70,6 @@ class WorldNode {
   RunMetrics Run(const std::function<bool()>& should_stop,
                  const std::function<void()>& before_end = {});
   const WorldNodeStats& stats() const { return stats_; }
-  int max_steps() const { return max_steps_; }
-  int free_cells() const { return world_->free_cells(); }
   // Told about every step and the end (not owned; must outlive Run).
   void AddObserver(RunObserver* observer) { observers_.push_back(observer); }
 

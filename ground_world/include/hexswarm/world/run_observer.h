@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hexswarm/world/run_metrics.h"
+#include "hexswarm/world/world.h"
 #include "hexswarm/world/world_run.h"
 
 namespace hexswarm {
@@ -14,6 +15,11 @@ namespace hexswarm {
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
+  // Once, before the first step.
+  virtual void OnStart(const World& world, int max_steps) {
+    (void)world;
+    (void)max_steps;
+  }
   // After a step's moves were applied (run.step() steps are done);
   // link_up[d]: drone d's links were up during that step.
   virtual void OnStep(const WorldRun& run, const std::vector<char>& link_up) = 0;

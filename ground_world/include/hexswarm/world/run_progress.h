@@ -14,9 +14,9 @@ namespace hexswarm {
 
 class RunProgress : public RunObserver {
  public:
-  // `who` starts each line ("launch", "world"); max_steps: the step limit.
-  RunProgress(std::ostream* out, bool tty, std::string who, int free_cells, int max_steps,
-              double plain_period = 5.0);
+  // `who` starts each line ("launch", "world").
+  RunProgress(std::ostream* out, bool tty, std::string who, double plain_period = 5.0);
+  void OnStart(const World& world, int max_steps) override;
   void OnStep(const WorldRun& run, const std::vector<char>& link_up) override;
   void OnEnd(const RunMetrics& metrics) override;
 
@@ -25,8 +25,8 @@ class RunProgress : public RunObserver {
 
   ProgressLine line_;
   std::string who_;
-  int free_cells_;
-  int max_steps_;
+  int free_cells_ = 0;
+  int max_steps_ = 0;
 };
 
 }  // namespace hexswarm
