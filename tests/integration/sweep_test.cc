@@ -122,8 +122,10 @@ TEST_F(SweepTest, ResumeRunsOnlyWhatIsMissing) {
   ASSERT_EQ(full_.code, 0) << full_.out;
   const fs::path dir = Dir("resumed");
   fs::create_directories(dir);
+  // A complete sweep keeps runs.csv only.
+  EXPECT_FALSE(fs::exists(fs::path(Dir("full")) / "runs.partial.csv"));
   // A sweep cut short: the first 40 rows and a line cut in the middle.
-  const auto lines = Lines(fs::path(Dir("full")) / "runs.partial.csv");
+  const auto lines = Lines(fs::path(Dir("full")) / "runs.csv");
   {
     std::ofstream out(dir / "runs.partial.csv");
     for (int i = 0; i <= 40; ++i) out << lines[static_cast<std::size_t>(i)] << "\n";
@@ -133,15 +135,17 @@ TEST_F(SweepTest, ResumeRunsOnlyWhatIsMissing) {
   const Result r = Gw("sweep --preset tiny --no-plots --resume --out " + dir.string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("(40 already done)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("(" + std::to_string(kTinyRuns - 40) + " in this session"),
+  EXPECT_NE(r.out.find("(" + std::to_string(kTinyRuns - 40) + " now"),
             std::string::npos)
       << r.out;
   EXPECT_EQ(Lines(dir / "timings.csv").size(), static_cast<std::size_t>(kTinyRuns - 40 + 1));
   EXPECT_EQ(Read(dir / "runs.csv"), Read(fs::path(Dir("full")) / "runs.csv"));
+  EXPECT_FALSE(fs::exists(dir / "runs.partial.csv"));
   // Once complete, a resume runs nothing.
   const Result again = Gw("sweep --preset tiny --no-plots --resume --out " + dir.string());
   ASSERT_EQ(again.code, 0) << again.out;
-  EXPECT_NE(again.out.find("(0 in this session"), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("(0 now"), std::string::npos) << again.out;
+  EXPECT_EQ(Read(dir / "runs.csv"), Read(fs::path(Dir("full")) / "runs.csv"));
 }
 
 TEST_F(SweepTest, ShardsMergeIntoExactlyTheUnshardedRows) {
@@ -164,9 +168,26 @@ TEST_F(SweepTest, ShardsMergeIntoExactlyTheUnshardedRows) {
 
 TEST_F(SweepTest, RefusesToOverwriteAndBadShards) {
   ASSERT_EQ(full_.code, 0) << full_.out;
-  EXPECT_EQ(Gw("sweep --preset tiny --no-plots --out " + Dir("full")).code, 1);
+  // A directory that holds a sweep is refused as bad input (not as failed
+  // runs), saying how to continue it.
+  const Result again = Gw("sweep --preset tiny --no-plots --out " + Dir("full"));
+  EXPECT_EQ(again.code, 2) << again.out;
+  EXPECT_NE(again.out.find("invalid value for 'out'"), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("holds a complete one: continue it with --resume"), std::string::npos)
+      << again.out;
   EXPECT_EQ(Gw("sweep --preset tiny --no-plots --shard 3/2 --out " + Dir("bad")).code, 2);
   EXPECT_EQ(Gw("sweep --preset tiny --no-plots --shard x --out " + Dir("bad")).code, 2);
+}
+
+TEST_F(SweepTest, WhatTheFiguresNeedIsCheckedBeforeTheFirstRun) {
+  const std::string dir = Dir("no_python");
+  const Result r = hexswarm::testing::RunCommand("HEXSWARM_PYTHON=/nonexistent/python3 " +
+                                                 std::string(GROUND_WORLD_BIN) +
+                                                 " sweep --preset tiny --out " + dir);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("'/nonexistent/python3' was not found"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--no-plots"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "runs.partial.csv")) << "no run was started";
 }
 
 TEST_F(SweepTest, EveryFigureIsWritten) {
@@ -174,6 +195,9 @@ TEST_F(SweepTest, EveryFigureIsWritten) {
   if (const std::string missing = PlotsMissing(); !missing.empty()) GTEST_SKIP() << missing;
   const Result r = Gw("plot --sweep " + Dir("full"));
   ASSERT_EQ(r.code, 0) << r.out;
+  // Each output is named once.
+  EXPECT_EQ(r.out.find("figures in"), r.out.rfind("figures in")) << r.out;
+  EXPECT_EQ(r.out.find("claims in"), r.out.rfind("claims in")) << r.out;
   const fs::path figs = fs::path(Dir("full")) / "figures";
   for (const char* base :
        {"fig7_reexplored_vs_drones", "fig8_reexplored_vs_grid", "fig9_reexplored_vs_drones",

@@ -25,9 +25,7 @@ Command MakePlotCommand(CLI::App* parent) {
               std::cerr << "ground_world plot: " << *dir
                         << " is not complete; drawing the runs finished so far\n";
             }
-            sweep::DrawSweepFigures(*dir);
-            std::cout << "figures in " << *dir << "/figures, claims in " << *dir
-                      << "/claims.md\n";
+            sweep::DrawSweepFigures(*dir);  // each script says what it wrote
             return ExitCode::kOk;
           }};
 }

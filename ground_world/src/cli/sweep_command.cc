@@ -65,6 +65,14 @@ int RunSweepCommand(const SweepCommandOptions& o, const StopToken& stop) {
   ParseShard(o.shard, &options.shard_index, &options.shard_count);
   if (o.jobs < 0) throw ConfigError("jobs", std::to_string(o.jobs), "0 (every core) or more");
   if (o.plan) return PrintPlan(plan, options.shard_index, options.shard_count);
+  // The figures come after every run: what they need is checked before the first.
+  if (!o.no_plots && options.shard_count == 1) {
+    try {
+      sweep::CheckPlotPrerequisites();
+    } catch (const Error& e) {
+      throw Error(std::string(e.what()) + "; or run without figures: --no-plots");
+    }
+  }
 
   const sweep::SweepOutcome outcome = sweep::RunSweep(plan, options, &stop.flag(), &std::cerr);
   switch (outcome.status) {
@@ -82,15 +90,13 @@ int RunSweepCommand(const SweepCommandOptions& o, const StopToken& stop) {
       break;
   }
   std::cout << "sweep complete: " << outcome.total_runs << " runs (" << outcome.ran
-            << " in this session, " << outcome.seconds << " s); " << options.out_dir
+            << " now, " << outcome.seconds << " s); " << options.out_dir
             << "/runs.csv, " << options.out_dir << "/chosen.json\n";
   if (options.shard_count > 1) {
     std::cout << "shard " << options.shard_index << "/" << options.shard_count
               << " done; combine the shards with ground_world sweep-merge\n";
   } else if (!o.no_plots) {
-    sweep::DrawSweepFigures(options.out_dir);
-    std::cout << "figures in " << options.out_dir << "/figures, claims in "
-              << options.out_dir << "/claims.md\n";
+    sweep::DrawSweepFigures(options.out_dir);  // each script says what it wrote
   }
   return ExitCode::kOk;
 }

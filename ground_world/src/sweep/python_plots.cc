@@ -36,19 +36,26 @@ std::string PlotsDir() {
   return HEXSWARM_PLOTS_DIR;
 }
 
-void RunPlotScript(const std::string& script, const std::vector<std::string>& args) {
+void CheckPlotPrerequisites(const std::string& script) {
   const std::string python = PythonInterpreter();
   const std::string path = (fs::path(PlotsDir()) / script).string();
   if (!fs::exists(path)) {
     throw Error("plot script " + path + " not found (set HEXSWARM_PLOTS_DIR to ground_world/plots)");
   }
-  const int probe = Spawn({python, "-c", "import matplotlib, numpy"}, true);
+  const int probe = Spawn({python, "-c", "import matplotlib, numpy, scipy"}, true);
   if (probe != 0) {
-    throw Error("figures need Python 3 with matplotlib and numpy, but '" + python +
+    throw Error("figures need Python 3 with matplotlib, numpy and scipy, but '" + python +
                 (probe == 127 ? "' was not found" : "' cannot import them") +
                 "; install them with: apt-get install python3-matplotlib python3-numpy "
-                "python3-scipy (or set HEXSWARM_PYTHON to an interpreter that has them)");
+                "python3-scipy (or set HEXSWARM_PYTHON to an interpreter that has them; "
+                "ground_world doctor --only plot says what is missing)");
   }
+}
+
+void RunPlotScript(const std::string& script, const std::vector<std::string>& args) {
+  CheckPlotPrerequisites(script);
+  const std::string python = PythonInterpreter();
+  const std::string path = (fs::path(PlotsDir()) / script).string();
   std::vector<std::string> argv = {python, path};
   argv.insert(argv.end(), args.begin(), args.end());
   const int rc = Spawn(argv, false);

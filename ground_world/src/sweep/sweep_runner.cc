@@ -203,13 +203,19 @@ class Session {
 std::vector<RunRow> PreviousRows(const SweepOptions& options, const std::string& preset,
                                  std::ostream* log) {
   const std::string partial = (fs::path(options.out_dir) / kPartialCsv).string();
+  const std::string complete = (fs::path(options.out_dir) / kRunsCsv).string();
   if (!options.resume) {
-    if (fs::exists(partial)) {
-      throw Error(options.out_dir + " already holds a sweep (" + partial +
-                  "); use --resume to continue it or another --out");
+    if (fs::exists(partial) || fs::exists(complete)) {
+      throw ConfigError("out", "'" + options.out_dir + "'",
+                        "a directory without a sweep; it holds " +
+                            std::string(fs::exists(partial) ? "an unfinished" : "a complete") +
+                            " one: continue it with --resume (a complete one is then only "
+                            "redrawn), or choose another --out");
     }
     return {};
   }
+  // A complete sweep keeps its rows in runs.csv (same lines, sorted).
+  const std::string source = fs::exists(partial) || !fs::exists(complete) ? partial : complete;
   if (fs::exists(fs::path(options.out_dir) / kManifestJson)) {
     const Manifest m = ReadManifest(options.out_dir);
     if (m.preset != preset || m.shard_index != options.shard_index ||
@@ -222,13 +228,13 @@ std::vector<RunRow> PreviousRows(const SweepOptions& options, const std::string&
     }
   }
   int bad = 0;
-  std::vector<RunRow> rows = LoadRows(partial, &bad);
+  std::vector<RunRow> rows = LoadRows(source, &bad);
   std::set<std::string> seen;
   std::vector<RunRow> unique;
   for (RunRow& r : rows) {
     if (seen.insert(r.key).second) unique.push_back(std::move(r));
   }
-  *log << "resume: " << unique.size() << " finished runs in " << partial;
+  *log << "resume: " << unique.size() << " finished runs in " << source;
   if (bad > 0) *log << " (" << bad << " incomplete lines dropped)";
   *log << "\n";
   return unique;
@@ -279,6 +285,7 @@ SweepOutcome RunSweep(const SweepPlan& plan, const SweepOptions& options,
     return out;
   }
   WriteResults(plan, cells, rows, options.out_dir);
+  fs::remove(fs::path(options.out_dir) / kPartialCsv);  // runs.csv holds every row now
   out.status = SweepStatus::kComplete;
   return out;
 }

@@ -13,8 +13,11 @@ namespace hexswarm::sweep {
 std::string PythonInterpreter();
 std::string PlotsDir();
 
-// Throws Error with what to install if the interpreter, matplotlib or the
-// script is missing, or if the script fails.
+// Throws Error with what to install if the interpreter, matplotlib, numpy,
+// scipy or the script is missing.
+void CheckPlotPrerequisites(const std::string& script = "sweep_figures.py");
+
+// Throws as CheckPlotPrerequisites, or Error if the script fails.
 void RunPlotScript(const std::string& script, const std::vector<std::string>& args);
 
 // A complete sweep directory's figures (<dir>/figures/*.png, *.svg) and its
