@@ -43,12 +43,13 @@ TEST(Newcomer, LaunchShowsItsProgressOnStderrAndKeepsStdoutForTheResult) {
                                 "--agent-bin", HEXSWARM_DRONE_AGENT,
                                 "--domain-base", std::to_string(n.domain_base),
                                 "--run-name", n.run_name, "--timeout", "100"};
-  const auto s = Scenario();
-  args.insert(args.end(), s.begin(), s.end());
+  // --agents alone says how many drones (no --drones needed).
+  args.insert(args.end(), {"--width", "16", "--height", "16", "--agents", "3"});
   const Finished f = Collect(Spawn(args), std::chrono::seconds(120));
   ASSERT_TRUE(f.exited) << f.err;
   ASSERT_EQ(f.exit_code, 0) << f.err;
   const auto metrics = nlohmann::json::parse(f.out);  // stdout is the JSON alone
+  EXPECT_EQ(metrics["params"]["drones"], 3);
   const std::string done = "launch: step " + std::to_string(metrics["steps"].get<int>()) + "/";
   EXPECT_NE(f.err.find(done), std::string::npos) << f.err;
   EXPECT_NE(f.err.find("coverage 100.0%"), std::string::npos) << f.err;

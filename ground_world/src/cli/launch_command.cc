@@ -121,7 +121,8 @@ Command MakeLaunchCommand(CLI::App* parent) {
       "launch", "Run the world and N drone_agent processes over DDS on this machine");
   AddScenarioFlags(cmd, &options->scenario);
   AddDdsRunFlags(cmd, &options->dds, true);
-  cmd->add_option("--agents", options->agents, "number of agent processes (= --drones)");
+  cmd->add_option("--agents", options->agents,
+                  "number of drones, each a drone_agent (the same as --drones: give either)");
   cmd->add_option("--agents-per-process", options->per_process,
                   "drones per drone_agent process, one thread each (default 1)");
   cmd->add_option("--agent-bin", options->agent_bin,
