@@ -99,3 +99,4 @@ target_sources(ground_world PRIVATE
   src/cli/plot_command.cc
 )
 target_link_libraries(ground_world PRIVATE hexswarm::sweep)
+add_subdirectory(src/record)  # MCAP recording, CDR, Foxglove encoders

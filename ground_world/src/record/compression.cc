@@ -1,0 +1,153 @@
+#include "compression.h"
+
+#include <lz4frame.h>
+#include <zstd.h>
+
+#include <algorithm>
+#include <string>
+
+#include "hexswarm/record/mcap_error.h"
+
+namespace hexswarm::mcap {
+namespace {
+
+constexpr const char* kChunk = "Chunk";
+constexpr std::size_t kFirstOutput = 64 * 1024;
+
+[[noreturn]] void Fail(std::uint64_t offset, const std::string& what) {
+  throw McapError(offset, kChunk, what);
+}
+
+// Grows *out toward `limit` when it is full: doubling, so the bytes allocated
+// stay within twice what was really produced.
+void GrowIfFull(std::vector<std::uint8_t>* out, std::size_t produced, std::uint64_t limit) {
+  if (produced < out->size() || out->size() >= limit) return;
+  const std::uint64_t next = std::max<std::uint64_t>(kFirstOutput, out->size() * 2);
+  out->resize(static_cast<std::size_t>(std::min(next, limit)));
+}
+
+// A decompressor that made no progress: either the output is at the size
+// the chunk claims and more is coming, or the input ended inside a frame.
+[[noreturn]] void FailStalled(std::size_t produced, std::uint64_t expected, std::uint64_t offset,
+                              const char* codec) {
+  if (produced >= expected) {
+    Fail(offset, std::string(codec) + " data decompresses to more than the chunk's " +
+                     "uncompressed_size " + std::to_string(expected));
+  }
+  Fail(offset, std::string(codec) + " data ends inside a frame after " +
+                   std::to_string(produced) + " bytes");
+}
+
+void CheckSize(std::size_t produced, std::uint64_t expected, std::uint64_t offset,
+               const char* codec) {
+  if (produced != expected) {
+    Fail(offset, std::string(codec) + " data decompresses to " + std::to_string(produced) +
+                     " bytes, but the chunk says " + std::to_string(expected));
+  }
+}
+
+std::vector<std::uint8_t> DecompressZstd(ByteView in, std::uint64_t expected,
+                                         std::uint64_t offset) {
+  std::unique_ptr<ZSTD_DCtx, decltype(&ZSTD_freeDCtx)> ctx(ZSTD_createDCtx(), ZSTD_freeDCtx);
+  if (!ctx) Fail(offset, "zstd: out of memory");
+  std::vector<std::uint8_t> out;
+  ZSTD_inBuffer src{in.data, in.size, 0};
+  std::size_t produced = 0;
+  std::size_t hint = 1;  // nonzero: a frame is open or none was read yet
+  while (src.pos < src.size || hint != 0) {
+    GrowIfFull(&out, produced, expected);
+    ZSTD_outBuffer dst{out.data(), out.size(), produced};
+    const std::size_t consumed = src.pos;
+    hint = ZSTD_decompressStream(ctx.get(), &dst, &src);
+    if (ZSTD_isError(hint)) Fail(offset, std::string("zstd: ") + ZSTD_getErrorName(hint));
+    const bool progress = dst.pos != produced || src.pos != consumed;
+    produced = dst.pos;
+    if (!progress) FailStalled(produced, expected, offset, "zstd");
+  }
+  CheckSize(produced, expected, offset, "zstd");
+  out.resize(produced);
+  return out;
+}
+
+std::vector<std::uint8_t> DecompressLz4(ByteView in, std::uint64_t expected,
+                                        std::uint64_t offset) {
+  LZ4F_dctx* raw = nullptr;
+  if (LZ4F_isError(LZ4F_createDecompressionContext(&raw, LZ4F_VERSION))) {
+    Fail(offset, "lz4: cannot create a context");
+  }
+  std::unique_ptr<LZ4F_dctx, decltype(&LZ4F_freeDecompressionContext)> ctx(
+      raw, LZ4F_freeDecompressionContext);
+  std::vector<std::uint8_t> out;
+  std::size_t consumed = 0;
+  std::size_t produced = 0;
+  std::size_t hint = 1;  // nonzero: a frame is open or none was read yet
+  while (consumed < in.size || hint != 0) {
+    GrowIfFull(&out, produced, expected);
+    std::size_t dst_size = out.size() - produced;
+    std::size_t src_size = in.size - consumed;
+    hint = LZ4F_decompress(ctx.get(), out.data() + produced, &dst_size, in.data + consumed,
+                           &src_size, nullptr);
+    if (LZ4F_isError(hint)) Fail(offset, std::string("lz4: ") + LZ4F_getErrorName(hint));
+    consumed += src_size;
+    produced += dst_size;
+    if (src_size == 0 && dst_size == 0) FailStalled(produced, expected, offset, "lz4");
+  }
+  CheckSize(produced, expected, offset, "lz4");
+  out.resize(produced);
+  return out;
+}
+
+}  // namespace
+
+struct ChunkCompressor::Contexts {
+  ZSTD_CCtx* zstd = nullptr;
+  ~Contexts() { ZSTD_freeCCtx(zstd); }
+};
+
+ChunkCompressor::ChunkCompressor(Compression compression, int level)
+    : compression_(compression), level_(level), contexts_(std::make_unique<Contexts>()) {
+  if (compression_ == Compression::kZstd) {
+    contexts_->zstd = ZSTD_createCCtx();
+    if (contexts_->zstd == nullptr) throw McapError(0, "", "zstd: cannot create a context");
+  }
+}
+
+ChunkCompressor::~ChunkCompressor() = default;
+
+void ChunkCompressor::Compress(ByteView in, std::vector<std::uint8_t>* out) {
+  switch (compression_) {
+    case Compression::kNone:
+      out->assign(in.data, in.data + in.size);
+      return;
+    case Compression::kZstd: {
+      out->resize(ZSTD_compressBound(in.size));
+      const std::size_t n = ZSTD_compressCCtx(contexts_->zstd, out->data(), out->size(), in.data,
+                                              in.size, level_ == 0 ? ZSTD_CLEVEL_DEFAULT : level_);
+      if (ZSTD_isError(n)) throw McapError(0, kChunk, std::string("zstd: ") + ZSTD_getErrorName(n));
+      out->resize(n);
+      return;
+    }
+    case Compression::kLz4: {
+      LZ4F_preferences_t prefs{};
+      prefs.frameInfo.contentSize = in.size;
+      out->resize(LZ4F_compressFrameBound(in.size, &prefs));
+      const std::size_t n = LZ4F_compressFrame(out->data(), out->size(), in.data, in.size, &prefs);
+      if (LZ4F_isError(n)) throw McapError(0, kChunk, std::string("lz4: ") + LZ4F_getErrorName(n));
+      out->resize(n);
+      return;
+    }
+  }
+}
+
+std::vector<std::uint8_t> Decompress(const std::string& compression, ByteView in,
+                                     std::uint64_t uncompressed_size, std::uint64_t offset) {
+  if (compression.empty()) {
+    CheckSize(in.size, uncompressed_size, offset, "uncompressed");
+    return in.ToVector();
+  }
+  if (compression == "zstd") return DecompressZstd(in, uncompressed_size, offset);
+  if (compression == "lz4") return DecompressLz4(in, uncompressed_size, offset);
+  Fail(offset, "unknown compression '" + compression + "' (known: zstd, lz4, none)");
+}
+
+}  // namespace hexswarm::mcap

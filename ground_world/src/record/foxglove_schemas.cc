@@ -1,0 +1,14 @@
+#include "hexswarm/record/foxglove.h"
+#include "hexswarm/record/schema_grid.h"
+#include "hexswarm/record/schema_log.h"
+#include "hexswarm/record/schema_metrics.h"
+#include "hexswarm/record/schema_scene_update.h"
+
+namespace hexswarm::foxglove {
+
+JsonSchema GridSchema() { return {"foxglove.Grid", record_text::kGridSchema}; }
+JsonSchema SceneUpdateSchema() { return {"foxglove.SceneUpdate", record_text::kSceneUpdateSchema}; }
+JsonSchema LogSchema() { return {"foxglove.Log", record_text::kLogSchema}; }
+JsonSchema MetricsSchema() { return {"hexswarm.Metrics", record_text::kMetricsSchema}; }
+
+}  // namespace hexswarm::foxglove

@@ -1,0 +1,106 @@
+// Writes an MCAP file that Foxglove and the official MCAP tools open and can
+// seek in: messages in chunks (zstd by default, lz4 or none), a Message Index
+// after each chunk, Metadata records, Data End, and a summary section with
+// Schema and Channel copies, Statistics, Chunk and Metadata Indexes, Summary
+// Offsets and the Footer.
+//
+// A chunk closes when its uncompressed records reach `chunk_size` bytes (or
+// on CloseChunk()), and is then written and flushed together with its
+// message indexes: a recording whose process is killed keeps every complete
+// chunk (McapReader's recovery mode reads such a file). Schema and Channel
+// records go into the chunk that is open when they are added, before the
+// first message that uses them.
+//
+// Not thread-safe. Errors (a full disk, an unknown id) are McapError; after
+// one the writer refuses further calls.
+#ifndef HEXSWARM_RECORD_MCAP_WRITER_H_
+#define HEXSWARM_RECORD_MCAP_WRITER_H_
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hexswarm/record/byte_sink.h"
+#include "hexswarm/record/crc32.h"
+#include "hexswarm/record/mcap_error.h"
+#include "hexswarm/record/mcap_types.h"
+
+namespace hexswarm::mcap {
+
+struct McapWriterOptions {
+  Compression compression = Compression::kZstd;
+  int compression_level = 0;          // zstd level; 0: zstd's default (3)
+  std::uint64_t chunk_size = 1 << 20;  // uncompressed bytes at which a chunk closes
+  std::string profile;                // "" (no well-known profile)
+  std::string library = "hexswarm";
+};
+
+class ChunkCompressor;
+
+class McapWriter {
+ public:
+  // Writes the magic and the Header at once.
+  McapWriter(std::unique_ptr<ByteSink> sink, McapWriterOptions options = {});
+  // Finishes the file if Close() was not called; an error there is lost, so
+  // call Close() to see it.
+  ~McapWriter();
+  McapWriter(const McapWriter&) = delete;
+  McapWriter& operator=(const McapWriter&) = delete;
+
+  // Ids count from 1. The data is copied.
+  std::uint16_t AddSchema(const std::string& name, const std::string& encoding, ByteView data);
+  // schema_id 0: a channel without schema (allowed for self-describing JSON).
+  std::uint16_t AddChannel(std::uint16_t schema_id, const std::string& topic,
+                           const std::string& message_encoding, const KeyValues& metadata = {});
+  // Sequence numbers count per channel from 0.
+  void Write(std::uint16_t channel_id, std::uint64_t log_time, std::uint64_t publish_time,
+             ByteView data);
+  // With the message's own sequence number (e.g. the sender's).
+  void Write(const MessageView& message);
+  // Written to the data section (outside any chunk) and flushed at once.
+  void WriteMetadata(const Metadata& metadata);
+  // Writes and flushes the open chunk, if it holds anything.
+  void CloseChunk();
+  // Closes the chunk and writes Data End, the summary and the Footer.
+  void Close();
+
+  const Statistics& statistics() const { return stats_; }
+  std::uint64_t bytes_written() const { return file_offset_; }
+
+ private:
+  void CheckOpen() const;
+  void AppendToChunk(const MessageView& m);
+  void Emit();  // out_ to the sink
+  void WriteSummary();
+  void WriteSummaryGroups(std::vector<SummaryOffset>* offsets);
+
+  std::unique_ptr<ByteSink> sink_;
+  McapWriterOptions options_;
+  std::unique_ptr<ChunkCompressor> compressor_;
+  bool closed_ = false;
+  bool failed_ = false;
+  std::uint64_t file_offset_ = 0;
+  Crc32 data_crc_;
+  std::vector<std::uint8_t> out_;  // bytes on their way to the sink
+  std::vector<Schema> schemas_;
+  std::vector<Channel> channels_;
+  std::vector<std::uint32_t> next_sequence_;  // per channel
+
+  // The open chunk.
+  std::vector<std::uint8_t> chunk_;
+  std::vector<std::uint8_t> compressed_;
+  bool chunk_has_messages_ = false;
+  std::uint64_t chunk_start_time_ = 0;
+  std::uint64_t chunk_end_time_ = 0;
+  std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunk_index_;
+
+  std::vector<ChunkIndex> chunk_indexes_;
+  std::vector<MetadataIndex> metadata_indexes_;
+  Statistics stats_;
+};
+
+}  // namespace hexswarm::mcap
+
+#endif  // HEXSWARM_RECORD_MCAP_WRITER_H_
