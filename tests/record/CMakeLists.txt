@@ -10,3 +10,23 @@ function(hexswarm_record_test name label)
 endfunction()
 
 hexswarm_record_test(mcap_roundtrip_test unit hexswarm::mcap)
+
+# The sample messages with extreme values of the transport tests.
+set(_samples ${CMAKE_CURRENT_SOURCE_DIR}/../transport)
+hexswarm_record_test(cdr_test unit hexswarm::cdr)
+target_include_directories(cdr_test PRIVATE ${_samples})
+if(HEXSWARM_WITH_FASTDDS)
+  hexswarm_record_test(cdr_fastdds_test unit hexswarm::cdr hexswarm_fastdds_internal)
+  target_include_directories(cdr_fastdds_test PRIVATE ${_samples})
+endif()
+if(HEXSWARM_WITH_CYCLONEDDS)
+  add_executable(cdr_cyclonedds_test cdr_cyclonedds_test.cc)
+  target_link_libraries(cdr_cyclonedds_test PRIVATE hexswarm::cdr hexswarm_cyclonedds_internal
+    hexswarm_transport_test_support GTest::gtest_main hexswarm::warnings)
+  target_include_directories(cdr_cyclonedds_test PRIVATE ${_samples})
+  add_test(NAME cdr_cyclonedds_stream COMMAND cdr_cyclonedds_test --gtest_filter=CdrCycloneStream.*)
+  set_tests_properties(cdr_cyclonedds_stream PROPERTIES LABELS unit TIMEOUT 60)
+  add_test(NAME cdr_cyclonedds_loopback
+    COMMAND cdr_cyclonedds_test --gtest_filter=CdrCycloneLoopback.*)
+  set_tests_properties(cdr_cyclonedds_loopback PROPERTIES LABELS dds TIMEOUT 120)
+endif()

@@ -40,16 +40,17 @@ std::uint64_t CdrReader::Get(std::size_t n) {
   return v;
 }
 
-bool CdrReader::Bool() {
-  const std::uint8_t v = U8();
-  if (v > 1) throw CdrError(pos_ - 1, "boolean of value " + std::to_string(v));
-  return v == 1;
+void CdrReader::Bool(bool& v) {
+  const auto b = static_cast<std::uint8_t>(Get(1));
+  if (b > 1) throw CdrError(pos_ - 1, "boolean of value " + std::to_string(b));
+  v = b == 1;
 }
 
 std::uint32_t CdrReader::SequenceLength(std::size_t bound, std::size_t element_size,
                                         const char* what) {
   const std::size_t at = pos_;
-  const std::uint32_t n = U32();
+  std::uint32_t n = 0;
+  U32(n);
   if (n > bound) {
     throw CdrError(at, std::string(what) + " of " + std::to_string(n) + " elements exceeds the "
                    "IDL bound " + std::to_string(bound));
@@ -69,190 +70,119 @@ void CdrReader::Finish() const {
 
 namespace {
 
-void CheckBound(std::size_t n, std::size_t bound, const char* what) {
-  if (n > bound) {
-    throw CdrError(0, std::string(what) + " of " + std::to_string(n) +
-                          " elements exceeds the IDL bound " + std::to_string(bound));
-  }
+// One list of fields per IDL type, in IDL order (idl/hexswarm.idl).
+template <typename Io>
+void Fields(Io& io, typename Io::template Ref<SentCount>& s) {
+  io.I32(s.drone);
+  io.I32(s.zone);
+  io.U32(s.deltas);
+  io.U32(s.intents);
+  io.U32(s.delta_sequence);
+  io.U32(s.intent_sequence);
 }
 
-void Put(CdrWriter& w, const SentCount& s) {
-  w.I32(s.drone);
-  w.I32(s.zone);
-  w.U32(s.deltas);
-  w.U32(s.intents);
-  w.U32(s.delta_sequence);
-  w.U32(s.intent_sequence);
+template <typename Io>
+void Fields(Io& io, typename Io::template Ref<MapDelta>& m) {
+  io.I32(m.sender);
+  io.U32(m.sequence);
+  io.I32(m.step);
+  io.I32(m.sender_cell);
+  io.I32(m.resync_since);
+  io.Sequence(m.cells, kMaxCellsPerDelta, 8, "MapDelta.cells", [&io](auto& c) {
+    io.I32(c.cell);
+    io.Enum8(c.state);
+  });
 }
 
-SentCount GetSentCount(CdrReader& r) {
-  SentCount s;
-  s.drone = r.I32();
-  s.zone = r.I32();
-  s.deltas = r.U32();
-  s.intents = r.U32();
-  s.delta_sequence = r.U32();
-  s.intent_sequence = r.U32();
-  return s;
+template <typename Io>
+void Fields(Io& io, typename Io::template Ref<Intent>& m) {
+  io.I32(m.sender);
+  io.U32(m.sequence);
+  io.I32(m.step);
+  io.I32(m.position);
+  io.I32(m.target_subarea);
+  io.I32(m.target_cell);
+  io.I32(m.since);
+  io.I32(m.target_unexplored);
+  io.I32(m.current_subarea);
+  io.I32(m.current_unexplored);
+}
+
+template <typename Io>
+void Fields(Io& io, typename Io::template Ref<Tick>& m) {
+  io.U64(m.run_id);
+  io.I32(m.step);
+  io.Sequence(m.sent, kMaxDrones, 24, "Tick.sent", [&io](auto& s) { Fields<Io>(io, s); });
+}
+
+template <typename Io>
+void Fields(Io& io, typename Io::template Ref<Observation>& m) {
+  io.I32(m.drone);
+  io.I32(m.step);
+  io.I32(m.position);
+  io.U8(m.obstacle_mask);
+  io.Bool(m.link_up);
+}
+
+// IDL type Move.
+template <typename Io>
+void Fields(Io& io, typename Io::template Ref<MoveReport>& m) {
+  io.I32(m.move.drone);
+  io.I32(m.move.step);
+  io.I32(m.move.target);
+  Fields<Io>(io, m.sent);
+  io.U32(m.delta_bytes);
+  io.U32(m.intent_bytes);
+  io.U64(m.dropped);
+}
+
+template <typename Io>
+void Fields(Io& io, typename Io::template Ref<Heartbeat>& m) {
+  io.I32(m.drone);
+  io.I32(m.step);
+  io.Enum8(m.state);
+}
+
+template <typename T>
+void EncodeAny(const T& m, std::vector<std::uint8_t>* out) {
+  CdrWriter w(out);
+  Fields<CdrWriter>(w, m);
+}
+
+template <typename T>
+T DecodeAny(const std::uint8_t* data, std::size_t size) {
+  CdrReader r(data, size);
+  T m;
+  Fields<CdrReader>(r, m);
+  r.Finish();
+  return m;
 }
 
 }  // namespace
 
 void Encode(const MapDelta& m, std::vector<std::uint8_t>* out) {
-  CheckBound(m.cells.size(), kMaxCellsPerDelta, "MapDelta.cells");
   out->reserve(kEncapsulation + 24 + 8 * m.cells.size());
-  CdrWriter w(out);
-  w.I32(m.sender);
-  w.U32(m.sequence);
-  w.I32(m.step);
-  w.I32(m.sender_cell);
-  w.I32(m.resync_since);
-  w.U32(static_cast<std::uint32_t>(m.cells.size()));
-  for (const CellUpdate& c : m.cells) {
-    w.I32(c.cell);
-    w.U8(static_cast<std::uint8_t>(c.state));
-  }
+  EncodeAny(m, out);
 }
-
-void Encode(const Intent& m, std::vector<std::uint8_t>* out) {
-  CdrWriter w(out);
-  w.I32(m.sender);
-  w.U32(m.sequence);
-  w.I32(m.step);
-  w.I32(m.position);
-  w.I32(m.target_subarea);
-  w.I32(m.target_cell);
-  w.I32(m.since);
-  w.I32(m.target_unexplored);
-  w.I32(m.current_subarea);
-  w.I32(m.current_unexplored);
-}
-
+void Encode(const Intent& m, std::vector<std::uint8_t>* out) { EncodeAny(m, out); }
 void Encode(const Tick& m, std::vector<std::uint8_t>* out) {
-  CheckBound(m.sent.size(), kMaxDrones, "Tick.sent");
   out->reserve(kEncapsulation + 16 + 24 * m.sent.size());
-  CdrWriter w(out);
-  w.U64(m.run_id);
-  w.I32(m.step);
-  w.U32(static_cast<std::uint32_t>(m.sent.size()));
-  for (const SentCount& s : m.sent) Put(w, s);
+  EncodeAny(m, out);
 }
+void Encode(const Observation& m, std::vector<std::uint8_t>* out) { EncodeAny(m, out); }
+void Encode(const MoveReport& m, std::vector<std::uint8_t>* out) { EncodeAny(m, out); }
+void Encode(const Heartbeat& m, std::vector<std::uint8_t>* out) { EncodeAny(m, out); }
 
-void Encode(const Observation& m, std::vector<std::uint8_t>* out) {
-  CdrWriter w(out);
-  w.I32(m.drone);
-  w.I32(m.step);
-  w.I32(m.position);
-  w.U8(m.obstacle_mask);
-  w.U8(m.link_up ? 1 : 0);
-}
-
-void Encode(const MoveReport& m, std::vector<std::uint8_t>* out) {
-  CdrWriter w(out);
-  w.I32(m.move.drone);
-  w.I32(m.move.step);
-  w.I32(m.move.target);
-  Put(w, m.sent);
-  w.U32(m.delta_bytes);
-  w.U32(m.intent_bytes);
-  w.U64(m.dropped);
-}
-
-void Encode(const Heartbeat& m, std::vector<std::uint8_t>* out) {
-  CdrWriter w(out);
-  w.I32(m.drone);
-  w.I32(m.step);
-  w.U8(static_cast<std::uint8_t>(m.state));
-}
-
-template <>
-MapDelta Decode<MapDelta>(const std::uint8_t* data, std::size_t size) {
-  CdrReader r(data, size);
-  MapDelta m;
-  m.sender = r.I32();
-  m.sequence = r.U32();
-  m.step = r.I32();
-  m.sender_cell = r.I32();
-  m.resync_since = r.I32();
-  const std::uint32_t n = r.SequenceLength(kMaxCellsPerDelta, 8, "MapDelta.cells");
-  m.cells.resize(n);
-  for (CellUpdate& c : m.cells) {
-    c.cell = r.I32();
-    c.state = static_cast<CellState>(r.U8());
-  }
-  r.Finish();
-  return m;
-}
-
-template <>
-Intent Decode<Intent>(const std::uint8_t* data, std::size_t size) {
-  CdrReader r(data, size);
-  Intent m;
-  m.sender = r.I32();
-  m.sequence = r.U32();
-  m.step = r.I32();
-  m.position = r.I32();
-  m.target_subarea = r.I32();
-  m.target_cell = r.I32();
-  m.since = r.I32();
-  m.target_unexplored = r.I32();
-  m.current_subarea = r.I32();
-  m.current_unexplored = r.I32();
-  r.Finish();
-  return m;
-}
-
-template <>
-Tick Decode<Tick>(const std::uint8_t* data, std::size_t size) {
-  CdrReader r(data, size);
-  Tick m;
-  m.run_id = r.U64();
-  m.step = r.I32();
-  const std::uint32_t n = r.SequenceLength(kMaxDrones, 24, "Tick.sent");
-  m.sent.reserve(n);
-  for (std::uint32_t i = 0; i < n; ++i) m.sent.push_back(GetSentCount(r));
-  r.Finish();
-  return m;
-}
-
-template <>
-Observation Decode<Observation>(const std::uint8_t* data, std::size_t size) {
-  CdrReader r(data, size);
-  Observation m;
-  m.drone = r.I32();
-  m.step = r.I32();
-  m.position = r.I32();
-  m.obstacle_mask = r.U8();
-  m.link_up = r.Bool();
-  r.Finish();
-  return m;
-}
-
-template <>
-MoveReport Decode<MoveReport>(const std::uint8_t* data, std::size_t size) {
-  CdrReader r(data, size);
-  MoveReport m;
-  m.move.drone = r.I32();
-  m.move.step = r.I32();
-  m.move.target = r.I32();
-  m.sent = GetSentCount(r);
-  m.delta_bytes = r.U32();
-  m.intent_bytes = r.U32();
-  m.dropped = r.U64();
-  r.Finish();
-  return m;
-}
-
-template <>
-Heartbeat Decode<Heartbeat>(const std::uint8_t* data, std::size_t size) {
-  CdrReader r(data, size);
-  Heartbeat m;
-  m.drone = r.I32();
-  m.step = r.I32();
-  m.state = static_cast<AgentState>(r.U8());
-  r.Finish();
-  return m;
-}
+#define HEXSWARM_CDR_DECODE(T) \
+  template <> \
+  T Decode<T>(const std::uint8_t* data, std::size_t size) { return DecodeAny<T>(data, size); }
+HEXSWARM_CDR_DECODE(MapDelta)
+HEXSWARM_CDR_DECODE(Intent)
+HEXSWARM_CDR_DECODE(Tick)
+HEXSWARM_CDR_DECODE(Observation)
+HEXSWARM_CDR_DECODE(MoveReport)
+HEXSWARM_CDR_DECODE(Heartbeat)
+#undef HEXSWARM_CDR_DECODE
 
 std::string_view IdlText() { return record_text::kHexswarmIdl; }
 

@@ -1,5 +1,8 @@
 // XCDR1 primitives: alignment to the primitive's size (8 for 64-bit values),
-// counted from the end of the 4-byte encapsulation header.
+// counted from the end of the 4-byte encapsulation header. CdrWriter and
+// CdrReader have the same member names, so that one list of fields per type
+// (cdr_messages.cc) serves both directions: Ref<T> is `const T` when writing
+// and `T` when reading.
 #ifndef HEXSWARM_RECORD_CDR_STREAM_H_
 #define HEXSWARM_RECORD_CDR_STREAM_H_
 
@@ -15,12 +18,29 @@ inline constexpr std::size_t kEncapsulation = 4;
 
 class CdrWriter {
  public:
+  template <typename T>
+  using Ref = const T;
+
   // Writes the CDR_LE encapsulation header.
   explicit CdrWriter(std::vector<std::uint8_t>* out);
-  void U8(std::uint8_t v) { out_->push_back(v); }
-  void U32(std::uint32_t v) { Put(v, 4); }
-  void I32(std::int32_t v) { Put(static_cast<std::uint32_t>(v), 4); }
-  void U64(std::uint64_t v) { Put(v, 8); }
+  void U8(const std::uint8_t& v) { out_->push_back(v); }
+  void Bool(const bool& v) { out_->push_back(v ? 1 : 0); }
+  template <typename E>
+  void Enum8(const E& v) { U8(static_cast<std::uint8_t>(v)); }
+  void U32(const std::uint32_t& v) { Put(v, 4); }
+  void I32(const std::int32_t& v) { Put(static_cast<std::uint32_t>(v), 4); }
+  void U64(const std::uint64_t& v) { Put(v, 8); }
+  // A bounded sequence: its length, then each element through `element`.
+  template <typename T, typename F>
+  void Sequence(const std::vector<T>& v, std::size_t bound, std::size_t /*element_size*/,
+                const char* what, F&& element) {
+    if (v.size() > bound) {
+      throw CdrError(0, std::string(what) + " of " + std::to_string(v.size()) +
+                            " elements exceeds the IDL bound " + std::to_string(bound));
+    }
+    U32(static_cast<std::uint32_t>(v.size()));
+    for (const T& e : v) element(e);
+  }
 
  private:
   void Put(std::uint64_t v, std::size_t n);
@@ -29,20 +49,31 @@ class CdrWriter {
 
 class CdrReader {
  public:
+  template <typename T>
+  using Ref = T;
+
   // Reads the encapsulation header; throws CdrError.
   CdrReader(const std::uint8_t* data, std::size_t size);
-  std::uint8_t U8() { return static_cast<std::uint8_t>(Get(1)); }
-  bool Bool();
-  std::uint32_t U32() { return static_cast<std::uint32_t>(Get(4)); }
-  std::int32_t I32() { return static_cast<std::int32_t>(U32()); }
-  std::uint64_t U64() { return Get(8); }
-  // A sequence length: at most `bound`, and `element_size` bytes each must fit
-  // in what is left (checked before anything is allocated).
-  std::uint32_t SequenceLength(std::size_t bound, std::size_t element_size, const char* what);
+  void U8(std::uint8_t& v) { v = static_cast<std::uint8_t>(Get(1)); }
+  void Bool(bool& v);
+  template <typename E>
+  void Enum8(E& v) { v = static_cast<E>(Get(1)); }
+  void U32(std::uint32_t& v) { v = static_cast<std::uint32_t>(Get(4)); }
+  void I32(std::int32_t& v) { v = static_cast<std::int32_t>(Get(4)); }
+  void U64(std::uint64_t& v) { v = Get(8); }
+  // The length is at most `bound`, and `element_size` bytes each must fit in
+  // what is left: checked before anything is allocated.
+  template <typename T, typename F>
+  void Sequence(std::vector<T>& v, std::size_t bound, std::size_t element_size,
+                const char* what, F&& element) {
+    v.resize(SequenceLength(bound, element_size, what));
+    for (T& e : v) element(e);
+  }
   // Only alignment padding may follow the last field.
   void Finish() const;
 
  private:
+  std::uint32_t SequenceLength(std::size_t bound, std::size_t element_size, const char* what);
   std::uint64_t Get(std::size_t n);
   void Align(std::size_t n);
   const std::uint8_t* data_;
