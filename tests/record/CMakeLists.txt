@@ -30,3 +30,7 @@ if(HEXSWARM_WITH_CYCLONEDDS)
     COMMAND cdr_cyclonedds_test --gtest_filter=CdrCycloneLoopback.*)
   set_tests_properties(cdr_cyclonedds_loopback PROPERTIES LABELS dds TIMEOUT 120)
 endif()
+
+hexswarm_record_test(mcap_reader_errors_test unit hexswarm::mcap)
+hexswarm_record_test(mcap_kill_test integration hexswarm::mcap)
+hexswarm_record_test(mcap_corruption_test unit hexswarm::mcap)
