@@ -73,7 +73,9 @@ TEST_P(McapCorruption, OverwrittenRunsNeverCrash) {
       for (std::size_t k = 0; k < 8; ++k) bad[i + k] = fill;
       if (bad == file_) continue;
       const Outcome strict = Read(bad, ReadMode::kStrict);
-      if (fill == 0xFF) EXPECT_EQ(strict, Outcome::kRefused) << "run at " << i;
+      if (fill == 0xFF) {
+        EXPECT_EQ(strict, Outcome::kRefused) << "run at " << i;
+      }
       Read(bad, ReadMode::kRecover);
     }
   }
@@ -82,11 +84,7 @@ TEST_P(McapCorruption, OverwrittenRunsNeverCrash) {
 INSTANTIATE_TEST_SUITE_P(Compressions, McapCorruption,
                          ::testing::Values(Compression::kZstd, Compression::kLz4,
                                            Compression::kNone),
-                         [](const auto& p) {
-                           return p.param == Compression::kNone
-                                      ? std::string("none")
-                                      : std::string(CompressionName(p.param));
-                         });
+                         testing::CompressionParamName);
 
 }  // namespace
 }  // namespace hexswarm::mcap

@@ -79,11 +79,7 @@ TEST_P(McapRoundTrip, FiltersByChannelAndCountsSequences) {
 INSTANTIATE_TEST_SUITE_P(Compressions, McapRoundTrip,
                          ::testing::Values(Compression::kZstd, Compression::kLz4,
                                            Compression::kNone),
-                         [](const auto& p) {
-                           return p.param == Compression::kNone
-                                      ? std::string("none")
-                                      : std::string(CompressionName(p.param));
-                         });
+                         testing::CompressionParamName);
 
 TEST(McapWriter, SortsMessagesWrittenOutOfOrder) {
   std::vector<std::uint8_t> file;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "hexswarm/record/mcap_writer.h"
 
 namespace hexswarm::mcap::testing {
@@ -55,6 +57,12 @@ inline std::vector<std::uint8_t> WriteSample(Compression compression, int steps,
   w.WriteMetadata(Metadata{"end", {{"finished", "true"}}});
   w.Close();
   return file;
+}
+
+// Test names of the compressions: "zstd", "lz4", "none".
+inline std::string CompressionParamName(const ::testing::TestParamInfo<Compression>& p) {
+  return p.param == Compression::kNone ? std::string("none")
+                                       : std::string(CompressionName(p.param));
 }
 
 }  // namespace hexswarm::mcap::testing
