@@ -35,3 +35,14 @@ hexswarm_record_test(mcap_reader_errors_test unit hexswarm::mcap)
 hexswarm_record_test(mcap_kill_test integration hexswarm::mcap)
 hexswarm_record_test(mcap_corruption_test unit hexswarm::mcap)
 hexswarm_record_test(foxglove_test unit hexswarm::foxglove nlohmann_json::nlohmann_json)
+
+# Cross-check with Foxglove's own TypeScript reader (node packages from
+# package-lock.json; skipped when they are not installed).
+add_executable(mcap_cross_check_writer mcap_cross_check_writer.cc)
+target_link_libraries(mcap_cross_check_writer PRIVATE hexswarm::mcap hexswarm::cdr
+  hexswarm::foxglove nlohmann_json::nlohmann_json hexswarm::warnings)
+add_test(NAME mcap_foxglove_reader_check
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/verify_mcap.sh $<TARGET_FILE:mcap_cross_check_writer>
+          ${CMAKE_CURRENT_BINARY_DIR}/cross_check)
+set_tests_properties(mcap_foxglove_reader_check PROPERTIES LABELS integration TIMEOUT 120
+  SKIP_RETURN_CODE 77)
