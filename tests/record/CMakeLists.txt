@@ -46,3 +46,8 @@ add_test(NAME mcap_foxglove_reader_check
           ${CMAKE_CURRENT_BINARY_DIR}/cross_check)
 set_tests_properties(mcap_foxglove_reader_check PROPERTIES LABELS integration TIMEOUT 120
   SKIP_RETURN_CODE 77)
+
+# Writer cost (a benchmark program, not a test): mcap_writer_bench [--steps N]
+add_executable(mcap_writer_bench mcap_writer_bench.cc)
+target_link_libraries(mcap_writer_bench PRIVATE hexswarm::mcap hexswarm::cdr hexswarm::foxglove
+  hexswarm::warnings)

@@ -170,5 +170,27 @@ TEST(Foxglove, EventsAndMetricsConform) {
   EXPECT_EQ(json::parse(ms)["bytes"], 1234);
 }
 
+TEST(Foxglove, NumbersAreWrittenToSixDecimals) {
+  const auto coverage = [](double v) {
+    MetricsSample m;
+    m.coverage_percent = v;
+    const std::string s = EncodeMetrics(m);
+    const std::size_t at = s.find("\"coverage_percent\":") + 19;
+    return s.substr(at, s.find(',', at) - at);
+  };
+  EXPECT_EQ(coverage(0.0), "0");
+  EXPECT_EQ(coverage(-3.0), "-3");
+  EXPECT_EQ(coverage(0.1), "0.1");
+  EXPECT_EQ(coverage(-0.5), "-0.5");
+  EXPECT_EQ(coverage(0.05), "0.05");
+  EXPECT_EQ(coverage(12.3456789), "12.345679");
+  EXPECT_EQ(coverage(1.000001), "1.000001");
+  EXPECT_EQ(coverage(-0.0000001), "0");
+  EXPECT_EQ(coverage(99.9999999), "100");
+  EXPECT_EQ(coverage(2.5e12 + 0.5), "2500000000000.5");
+  EXPECT_EQ(json::parse(EncodeEvent(Event{0, EventLevel::kInfo, "k", "say \"hi\"\n\\"}))["message"],
+            "say \"hi\"\n\\");
+}
+
 }  // namespace
 }  // namespace hexswarm::foxglove

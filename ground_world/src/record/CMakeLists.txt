@@ -62,6 +62,7 @@ hexswarm_embed_text(${_schemas}/hexswarm_Metrics.json ${_record_gen}/schema_metr
   kMetricsSchema)
 
 add_library(hexswarm_foxglove
+  json_writer.cc
   base64.cc
   foxglove_schemas.cc
   foxglove_grid.cc
@@ -72,5 +73,4 @@ add_library(hexswarm::foxglove ALIAS hexswarm_foxglove)
 target_include_directories(hexswarm_foxglove PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(hexswarm_foxglove
-  PRIVATE nlohmann_json::nlohmann_json hexswarm::warnings)
+target_link_libraries(hexswarm_foxglove PRIVATE hexswarm::warnings)

@@ -1,12 +1,19 @@
 #include "hexswarm/record/foxglove.h"
+#include "json_writer.h"
 
 namespace hexswarm::foxglove {
 
 std::string Base64(const std::uint8_t* data, std::size_t size) {
+  std::string out;
+  AppendBase64(data, size, &out);
+  return out;
+}
+
+void AppendBase64(const std::uint8_t* data, std::size_t size, std::string* out_string) {
   static constexpr char kAlphabet[] =
       "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((size + 2) / 3 * 4);
+  std::string& out = *out_string;
+  out.reserve(out.size() + (size + 2) / 3 * 4);
   std::size_t i = 0;
   for (; i + 3 <= size; i += 3) {
     const std::uint32_t v = std::uint32_t{data[i]} << 16 | std::uint32_t{data[i + 1]} << 8 |
@@ -24,7 +31,6 @@ std::string Base64(const std::uint8_t* data, std::size_t size) {
     out += two ? kAlphabet[(v >> 6) & 63] : '=';
     out += '=';
   }
-  return out;
 }
 
 }  // namespace hexswarm::foxglove

@@ -32,7 +32,9 @@ class ByteWriter {
 
  private:
   void Le(std::uint64_t v, int bytes) {
-    for (int i = 0; i < bytes; ++i) out_->push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+    std::uint8_t b[8];
+    for (int i = 0; i < bytes; ++i) b[i] = static_cast<std::uint8_t>(v >> (8 * i));
+    out_->insert(out_->end(), b, b + bytes);
   }
   std::vector<std::uint8_t>* out_;
 };

@@ -1,8 +1,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "foxglove_json.h"
 #include "hexswarm/record/foxglove.h"
+#include "json_writer.h"
 
 namespace hexswarm::foxglove {
 namespace {
@@ -10,6 +10,11 @@ namespace {
 // foxglove.NumericType
 constexpr int kUint8 = 1;
 constexpr int kUint16 = 3;
+
+void WriteField(JsonWriter& j, const char* name, std::size_t offset, int type) {
+  j.BeginObject().Key("name").String(name).Key("offset").Unsigned(offset);
+  j.Key("type").Integer(type).EndObject();
+}
 
 }  // namespace
 
@@ -32,20 +37,25 @@ std::string EncodeGrid(const GridFrame& grid) {
     if (grid.wide_visits) cell[1] = static_cast<std::uint8_t>(v >> 8);
     cell[visit_bytes] = grid.obstacle[i] != 0 ? 1 : 0;
   }
-  const nlohmann::json j = {
-      {"timestamp", Time(grid.time_ns)},
-      {"frame_id", grid.frame_id},
-      {"pose", Pose(grid.origin_x, grid.origin_y, 0.0)},
-      {"column_count", grid.width},
-      {"cell_size", {{"x", grid.cell_size}, {"y", grid.cell_size}}},
-      {"row_stride", grid.width * stride},
-      {"cell_stride", stride},
-      {"fields",
-       {{{"name", "visits"}, {"offset", 0}, {"type", grid.wide_visits ? kUint16 : kUint8}},
-        {{"name", "obstacle"}, {"offset", visit_bytes}, {"type", kUint8}}}},
-      {"data", Base64(data.data(), data.size())},
-  };
-  return j.dump();
+  JsonWriter j;
+  j.BeginObject().Key("timestamp");
+  WriteTime(j, grid.time_ns);
+  j.Key("frame_id").String(grid.frame_id).Key("pose");
+  WritePose(j, grid.origin_x, grid.origin_y, 0.0);
+  j.Key("column_count").Unsigned(grid.width);
+  j.Key("cell_size").BeginObject().Key("x").Number(grid.cell_size).Key("y").Number(grid.cell_size);
+  j.EndObject();
+  j.Key("row_stride").Unsigned(grid.width * stride).Key("cell_stride").Unsigned(stride);
+  j.Key("fields").BeginArray();
+  WriteField(j, "visits", 0, grid.wide_visits ? kUint16 : kUint8);
+  WriteField(j, "obstacle", visit_bytes, kUint8);
+  j.EndArray().Key("data");
+  std::string& out = j.RawValue();
+  out += '"';
+  AppendBase64(data.data(), data.size(), &out);
+  out += '"';
+  j.EndObject();
+  return j.Take();
 }
 
 }  // namespace hexswarm::foxglove

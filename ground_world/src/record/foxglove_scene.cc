@@ -1,75 +1,103 @@
 #include <string>
 
-#include "foxglove_json.h"
 #include "hexswarm/record/foxglove.h"
+#include "json_writer.h"
 
 namespace hexswarm::foxglove {
 namespace {
 
 constexpr int kLineList = 2;  // foxglove.LineType
 
-nlohmann::json Entity(const SceneFrame& scene, const std::string& id) {
-  return {{"timestamp", Time(scene.time_ns)},
-          {"frame_id", scene.frame_id},
-          {"id", id},
-          {"lifetime", Time(0)},  // until replaced
-          {"frame_locked", false},
-          {"metadata", nlohmann::json::array()}};
+// Opens an entity and writes its common fields; the caller adds primitives.
+void BeginEntity(JsonWriter& j, const SceneFrame& scene, const char* id) {
+  j.BeginObject().Key("timestamp");
+  WriteTime(j, scene.time_ns);
+  j.Key("frame_id").String(scene.frame_id).Key("id").String(id).Key("lifetime");
+  WriteTime(j, 0);  // until replaced
+  j.Key("frame_locked").Bool(false).Key("metadata").BeginArray().EndArray();
 }
 
-nlohmann::json Lines(nlohmann::json points, double thickness, nlohmann::json color) {
-  return {{"type", kLineList},        {"pose", Pose(0, 0, 0)},
-          {"thickness", thickness},   {"scale_invariant", false},
-          {"points", std::move(points)}, {"color", std::move(color)},
-          {"colors", nlohmann::json::array()}, {"indices", nlohmann::json::array()}};
+struct Rgba {
+  double r, g, b, a;
+};
+
+// A LINE_LIST of the given points (x, y pairs at height z).
+template <typename ForEachPoint>
+void WriteLines(JsonWriter& j, double z, double thickness, Rgba c, ForEachPoint&& points) {
+  j.BeginObject().Key("type").Integer(kLineList).Key("pose");
+  WritePose(j, 0, 0, 0);
+  j.Key("thickness").Number(thickness).Key("scale_invariant").Bool(false);
+  j.Key("points").BeginArray();
+  points([&](double x, double y) { WriteVec3(j, x, y, z); });
+  j.EndArray().Key("color");
+  WriteColor(j, c.r, c.g, c.b, c.a);
+  j.Key("colors").BeginArray().EndArray().Key("indices").BeginArray().EndArray().EndObject();
 }
 
-nlohmann::json Drones(const SceneFrame& scene) {
-  nlohmann::json e = Entity(scene, "drones");
-  nlohmann::json spheres = nlohmann::json::array();
-  nlohmann::json texts = nlohmann::json::array();
-  nlohmann::json targets = nlohmann::json::array();
+void WriteDrones(JsonWriter& j, const SceneFrame& scene) {
   const double s = scene.drone_size;
+  BeginEntity(j, scene, "drones");
+  j.Key("spheres").BeginArray();
   for (const DroneMarker& d : scene.drones) {
-    spheres.push_back({{"pose", Pose(d.x, d.y, s / 2)},
-                       {"size", Vec3(s, s, s)},
-                       {"color", d.link_up ? Color(0.1, 0.4, 1.0, 1.0) : Color(1.0, 0.1, 0.1, 1.0)}});
-    texts.push_back({{"pose", Pose(d.x, d.y, s * 1.5)},
-                     {"billboard", true},
-                     {"font_size", 14.0},
-                     {"scale_invariant", true},
-                     {"color", Color(1, 1, 1, 1)},
-                     {"text", std::to_string(d.id)}});
-    if (d.has_target) {
-      targets.push_back(Vec3(d.x, d.y, s / 2));
-      targets.push_back(Vec3(d.target_x, d.target_y, s / 2));
+    j.BeginObject().Key("pose");
+    WritePose(j, d.x, d.y, s / 2);
+    j.Key("size");
+    WriteVec3(j, s, s, s);
+    j.Key("color");
+    if (d.link_up) {
+      WriteColor(j, 0.1, 0.4, 1.0, 1.0);
+    } else {
+      WriteColor(j, 1.0, 0.1, 0.1, 1.0);  // link down
     }
+    j.EndObject();
   }
-  e["spheres"] = std::move(spheres);
-  e["texts"] = std::move(texts);
-  e["lines"] = nlohmann::json::array();
-  if (!targets.empty()) e["lines"].push_back(Lines(std::move(targets), s / 8, Color(1, 0.8, 0, 0.8)));
-  return e;
+  j.EndArray().Key("texts").BeginArray();
+  for (const DroneMarker& d : scene.drones) {
+    j.BeginObject().Key("pose");
+    WritePose(j, d.x, d.y, s * 1.5);
+    j.Key("billboard").Bool(true).Key("font_size").Number(14).Key("scale_invariant").Bool(true);
+    j.Key("color");
+    WriteColor(j, 1, 1, 1, 1);
+    j.Key("text").String(std::to_string(d.id)).EndObject();
+  }
+  j.EndArray().Key("lines").BeginArray();
+  bool any_target = false;
+  for (const DroneMarker& d : scene.drones) any_target = any_target || d.has_target;
+  if (any_target) {
+    WriteLines(j, s / 2, s / 8, Rgba{1, 0.8, 0, 0.8}, [&](auto&& point) {
+      for (const DroneMarker& d : scene.drones) {
+        if (!d.has_target) continue;
+        point(d.x, d.y);
+        point(d.target_x, d.target_y);
+      }
+    });
+  }
+  j.EndArray().EndObject();
 }
 
-nlohmann::json Borders(const SceneFrame& scene) {
-  nlohmann::json e = Entity(scene, "borders");
-  nlohmann::json points = nlohmann::json::array();
-  for (const Segment& g : scene.borders) {
-    points.push_back(Vec3(g.x0, g.y0, 0.05));
-    points.push_back(Vec3(g.x1, g.y1, 0.05));
+void WriteBorders(JsonWriter& j, const SceneFrame& scene) {
+  BeginEntity(j, scene, "borders");
+  j.Key("lines").BeginArray();
+  if (!scene.borders.empty()) {
+    WriteLines(j, 0.05, 0.08, Rgba{0.9, 0.9, 0.9, 0.9}, [&](auto&& point) {
+      for (const Segment& g : scene.borders) {
+        point(g.x0, g.y0);
+        point(g.x1, g.y1);
+      }
+    });
   }
-  e["lines"] = nlohmann::json::array();
-  if (!points.empty()) e["lines"].push_back(Lines(std::move(points), 0.08, Color(0.9, 0.9, 0.9, 0.9)));
-  return e;
+  j.EndArray().EndObject();
 }
 
 }  // namespace
 
 std::string EncodeScene(const SceneFrame& scene) {
-  const nlohmann::json j = {{"deletions", nlohmann::json::array()},
-                            {"entities", {Drones(scene), Borders(scene)}}};
-  return j.dump();
+  JsonWriter j;
+  j.BeginObject().Key("deletions").BeginArray().EndArray().Key("entities").BeginArray();
+  WriteDrones(j, scene);
+  WriteBorders(j, scene);
+  j.EndArray().EndObject();
+  return j.Take();
 }
 
 }  // namespace hexswarm::foxglove
