@@ -23,6 +23,134 @@ class RecordScope {
   std::size_t at_;
 };
 
+
+// The two directions of one field list: Out writes each field, In reads it.
+// Ref<T> is `const T` for Out and `T` for In.
+struct Out {
+  template <typename T>
+  using Ref = const T;
+  ByteWriter& w;
+  void U8(const std::uint8_t& v) { w.U8(v); }
+  void U16(const std::uint16_t& v) { w.U16(v); }
+  void U32(const std::uint32_t& v) { w.U32(v); }
+  void U64(const std::uint64_t& v) { w.U64(v); }
+  void String(const std::string& v, const char* /*field*/) { w.String(v); }
+  void Bytes(const std::vector<std::uint8_t>& v, const char* /*field*/) { w.Bytes32(v); }
+  void Map(const KeyValues& v, const char* /*field*/) { w.StringMap(v); }
+  void IdMap(const std::map<std::uint16_t, std::uint64_t>& v, const char* /*field*/) {
+    w.U16U64Map(v);
+  }
+};
+
+struct In {
+  template <typename T>
+  using Ref = T;
+  ByteReader& r;
+  void U8(std::uint8_t& v) { v = r.U8(); }
+  void U16(std::uint16_t& v) { v = r.U16(); }
+  void U32(std::uint32_t& v) { v = r.U32(); }
+  void U64(std::uint64_t& v) { v = r.U64(); }
+  void String(std::string& v, const char* field) { v = r.String(field); }
+  void Bytes(std::vector<std::uint8_t>& v, const char* field) { v = r.Bytes32(field).ToVector(); }
+  void Map(KeyValues& v, const char* field) { v = r.StringMap(field); }
+  void IdMap(std::map<std::uint16_t, std::uint64_t>& v, const char* field) {
+    v = r.U16U64Map(field);
+  }
+};
+
+// One list of fields per record, in the specification's order.
+template <typename Io>
+void Fields(Io& io, typename Io::template Ref<Header>& h) {
+  io.String(h.profile, "profile");
+  io.String(h.library, "library");
+}
+
+template <typename Io>
+void Fields(Io& io, typename Io::template Ref<Footer>& f) {
+  io.U64(f.summary_start);
+  io.U64(f.summary_offset_start);
+  io.U32(f.summary_crc);
+}
+
+template <typename Io>
+void Fields(Io& io, typename Io::template Ref<Schema>& s) {
+  io.U16(s.id);
+  io.String(s.name, "name");
+  io.String(s.encoding, "encoding");
+  io.Bytes(s.data, "data");
+}
+
+template <typename Io>
+void Fields(Io& io, typename Io::template Ref<Channel>& c) {
+  io.U16(c.id);
+  io.U16(c.schema_id);
+  io.String(c.topic, "topic");
+  io.String(c.message_encoding, "message_encoding");
+  io.Map(c.metadata, "metadata");
+}
+
+template <typename Io>
+void Fields(Io& io, typename Io::template Ref<ChunkIndex>& c) {
+  io.U64(c.message_start_time);
+  io.U64(c.message_end_time);
+  io.U64(c.chunk_start_offset);
+  io.U64(c.chunk_length);
+  io.IdMap(c.message_index_offsets, "message_index_offsets");
+  io.U64(c.message_index_length);
+  io.String(c.compression, "compression");
+  io.U64(c.compressed_size);
+  io.U64(c.uncompressed_size);
+}
+
+template <typename Io>
+void Fields(Io& io, typename Io::template Ref<Statistics>& s) {
+  io.U64(s.message_count);
+  io.U16(s.schema_count);
+  io.U32(s.channel_count);
+  io.U32(s.attachment_count);
+  io.U32(s.metadata_count);
+  io.U32(s.chunk_count);
+  io.U64(s.message_start_time);
+  io.U64(s.message_end_time);
+  io.IdMap(s.channel_message_counts, "channel_message_counts");
+}
+
+template <typename Io>
+void Fields(Io& io, typename Io::template Ref<Metadata>& m) {
+  io.String(m.name, "name");
+  io.Map(m.values, "metadata");
+}
+
+template <typename Io>
+void Fields(Io& io, typename Io::template Ref<MetadataIndex>& m) {
+  io.U64(m.offset);
+  io.U64(m.length);
+  io.String(m.name, "name");
+}
+
+template <typename Io>
+void Fields(Io& io, typename Io::template Ref<SummaryOffset>& s) {
+  io.U8(s.group_opcode);
+  io.U64(s.group_start);
+  io.U64(s.group_length);
+}
+
+template <typename Record>
+void WriteRecord(ByteWriter& w, Opcode op, const Record& record) {
+  RecordScope scope(w, op);
+  Out out{w};
+  Fields<Out>(out, record);
+}
+
+template <typename Record>
+Record ParseRecord(const RecordView& r) {
+  ByteReader reader = r.Reader();
+  In in{reader};
+  Record record;
+  Fields<In>(in, record);
+  return record;  // fields added by later format versions are ignored
+}
+
 }  // namespace
 
 std::string OpcodeName(std::uint8_t opcode) {
@@ -44,35 +172,13 @@ std::string_view CompressionName(Compression c) {
   return "";
 }
 
-void WriteHeader(ByteWriter& w, const Header& h) {
-  RecordScope r(w, Opcode::kHeader);
-  w.String(h.profile);
-  w.String(h.library);
-}
+void WriteHeader(ByteWriter& w, const Header& h) { WriteRecord(w, Opcode::kHeader, h); }
 
-void WriteFooter(ByteWriter& w, const Footer& f) {
-  RecordScope r(w, Opcode::kFooter);
-  w.U64(f.summary_start);
-  w.U64(f.summary_offset_start);
-  w.U32(f.summary_crc);
-}
+void WriteFooter(ByteWriter& w, const Footer& f) { WriteRecord(w, Opcode::kFooter, f); }
 
-void WriteSchema(ByteWriter& w, const Schema& s) {
-  RecordScope r(w, Opcode::kSchema);
-  w.U16(s.id);
-  w.String(s.name);
-  w.String(s.encoding);
-  w.Bytes32(s.data);
-}
+void WriteSchema(ByteWriter& w, const Schema& s) { WriteRecord(w, Opcode::kSchema, s); }
 
-void WriteChannel(ByteWriter& w, const Channel& c) {
-  RecordScope r(w, Opcode::kChannel);
-  w.U16(c.id);
-  w.U16(c.schema_id);
-  w.String(c.topic);
-  w.String(c.message_encoding);
-  w.StringMap(c.metadata);
-}
+void WriteChannel(ByteWriter& w, const Channel& c) { WriteRecord(w, Opcode::kChannel, c); }
 
 void WriteMessage(ByteWriter& w, const MessageView& m) {
   RecordScope r(w, Opcode::kMessage);
@@ -104,51 +210,15 @@ void WriteMessageIndex(ByteWriter& w, const MessageIndexRecord& index) {
   }
 }
 
-void WriteChunkIndex(ByteWriter& w, const ChunkIndex& c) {
-  RecordScope r(w, Opcode::kChunkIndex);
-  w.U64(c.message_start_time);
-  w.U64(c.message_end_time);
-  w.U64(c.chunk_start_offset);
-  w.U64(c.chunk_length);
-  w.U16U64Map(c.message_index_offsets);
-  w.U64(c.message_index_length);
-  w.String(c.compression);
-  w.U64(c.compressed_size);
-  w.U64(c.uncompressed_size);
-}
+void WriteChunkIndex(ByteWriter& w, const ChunkIndex& c) { WriteRecord(w, Opcode::kChunkIndex, c); }
 
-void WriteStatistics(ByteWriter& w, const Statistics& s) {
-  RecordScope r(w, Opcode::kStatistics);
-  w.U64(s.message_count);
-  w.U16(s.schema_count);
-  w.U32(s.channel_count);
-  w.U32(s.attachment_count);
-  w.U32(s.metadata_count);
-  w.U32(s.chunk_count);
-  w.U64(s.message_start_time);
-  w.U64(s.message_end_time);
-  w.U16U64Map(s.channel_message_counts);
-}
+void WriteStatistics(ByteWriter& w, const Statistics& s) { WriteRecord(w, Opcode::kStatistics, s); }
 
-void WriteMetadata(ByteWriter& w, const Metadata& m) {
-  RecordScope r(w, Opcode::kMetadata);
-  w.String(m.name);
-  w.StringMap(m.values);
-}
+void WriteMetadata(ByteWriter& w, const Metadata& m) { WriteRecord(w, Opcode::kMetadata, m); }
 
-void WriteMetadataIndex(ByteWriter& w, const MetadataIndex& m) {
-  RecordScope r(w, Opcode::kMetadataIndex);
-  w.U64(m.offset);
-  w.U64(m.length);
-  w.String(m.name);
-}
+void WriteMetadataIndex(ByteWriter& w, const MetadataIndex& m) { WriteRecord(w, Opcode::kMetadataIndex, m); }
 
-void WriteSummaryOffset(ByteWriter& w, const SummaryOffset& s) {
-  RecordScope r(w, Opcode::kSummaryOffset);
-  w.U8(s.group_opcode);
-  w.U64(s.group_start);
-  w.U64(s.group_length);
-}
+void WriteSummaryOffset(ByteWriter& w, const SummaryOffset& s) { WriteRecord(w, Opcode::kSummaryOffset, s); }
 
 void WriteDataEnd(ByteWriter& w, std::uint32_t data_section_crc) {
   RecordScope r(w, Opcode::kDataEnd);
@@ -175,44 +245,18 @@ RecordView NextRecord(ByteView region, std::uint64_t base, std::size_t* pos) {
   return r;
 }
 
-Header ParseHeader(const RecordView& r) {
-  ByteReader in = r.Reader();
-  Header h;
-  h.profile = in.String("profile");
-  h.library = in.String("library");
-  return h;
-}
+Header ParseHeader(const RecordView& r) { return ParseRecord<Header>(r); }
 
 Footer ParseFooter(const RecordView& r) {
-  ByteReader in = r.Reader();
-  if (r.content.size != 20) in.Fail("a Footer has 20 bytes, this one " + std::to_string(r.content.size));
-  Footer f;
-  f.summary_start = in.U64();
-  f.summary_offset_start = in.U64();
-  f.summary_crc = in.U32();
-  return f;
+  if (r.content.size != 20) {
+    r.Reader().Fail("a Footer has 20 bytes, this one " + std::to_string(r.content.size));
+  }
+  return ParseRecord<Footer>(r);
 }
 
-Schema ParseSchema(const RecordView& r) {
-  ByteReader in = r.Reader();
-  Schema s;
-  s.id = in.U16();
-  s.name = in.String("name");
-  s.encoding = in.String("encoding");
-  s.data = in.Bytes32("data").ToVector();
-  return s;
-}
+Schema ParseSchema(const RecordView& r) { return ParseRecord<Schema>(r); }
 
-Channel ParseChannel(const RecordView& r) {
-  ByteReader in = r.Reader();
-  Channel c;
-  c.id = in.U16();
-  c.schema_id = in.U16();
-  c.topic = in.String("topic");
-  c.message_encoding = in.String("message_encoding");
-  c.metadata = in.StringMap("metadata");
-  return c;
-}
+Channel ParseChannel(const RecordView& r) { return ParseRecord<Channel>(r); }
 
 MessageView ParseMessage(const RecordView& r) {
   ByteReader in = r.Reader();
@@ -258,61 +302,15 @@ MessageIndexRecord ParseMessageIndex(const RecordView& r) {
   return index;
 }
 
-ChunkIndex ParseChunkIndex(const RecordView& r) {
-  ByteReader in = r.Reader();
-  ChunkIndex c;
-  c.message_start_time = in.U64();
-  c.message_end_time = in.U64();
-  c.chunk_start_offset = in.U64();
-  c.chunk_length = in.U64();
-  c.message_index_offsets = in.U16U64Map("message_index_offsets");
-  c.message_index_length = in.U64();
-  c.compression = in.String("compression");
-  c.compressed_size = in.U64();
-  c.uncompressed_size = in.U64();
-  return c;
-}
+ChunkIndex ParseChunkIndex(const RecordView& r) { return ParseRecord<ChunkIndex>(r); }
 
-Statistics ParseStatistics(const RecordView& r) {
-  ByteReader in = r.Reader();
-  Statistics s;
-  s.message_count = in.U64();
-  s.schema_count = in.U16();
-  s.channel_count = in.U32();
-  s.attachment_count = in.U32();
-  s.metadata_count = in.U32();
-  s.chunk_count = in.U32();
-  s.message_start_time = in.U64();
-  s.message_end_time = in.U64();
-  s.channel_message_counts = in.U16U64Map("channel_message_counts");
-  return s;
-}
+Statistics ParseStatistics(const RecordView& r) { return ParseRecord<Statistics>(r); }
 
-Metadata ParseMetadata(const RecordView& r) {
-  ByteReader in = r.Reader();
-  Metadata m;
-  m.name = in.String("name");
-  m.values = in.StringMap("metadata");
-  return m;
-}
+Metadata ParseMetadata(const RecordView& r) { return ParseRecord<Metadata>(r); }
 
-MetadataIndex ParseMetadataIndex(const RecordView& r) {
-  ByteReader in = r.Reader();
-  MetadataIndex m;
-  m.offset = in.U64();
-  m.length = in.U64();
-  m.name = in.String("name");
-  return m;
-}
+MetadataIndex ParseMetadataIndex(const RecordView& r) { return ParseRecord<MetadataIndex>(r); }
 
-SummaryOffset ParseSummaryOffset(const RecordView& r) {
-  ByteReader in = r.Reader();
-  SummaryOffset s;
-  s.group_opcode = in.U8();
-  s.group_start = in.U64();
-  s.group_length = in.U64();
-  return s;
-}
+SummaryOffset ParseSummaryOffset(const RecordView& r) { return ParseRecord<SummaryOffset>(r); }
 
 std::uint32_t ParseDataEnd(const RecordView& r) {
   ByteReader in = r.Reader();
