@@ -2,9 +2,9 @@
 // Observations, Moves, MapDeltas and Intents (CDR), a 100 x 100 foxglove.Grid,
 // a SceneUpdate of 200 drones and a metrics sample (JSON). Payloads are
 // encoded once up front (20 distinct steps, cycled; the encoding is timed on
-// its own), then written with zstd, lz4 and no compression into memory and
-// into a file. Times are CPU time (user + system) of this process.
-//   mcap_writer_bench [--steps N]
+// its own), then written with zstd (its default level 3, and level 1), lz4
+// and no compression into memory and into a file. Times are CPU time (user + system) of this process.
+//   mcap_writer_bench [--steps N] [--codec none|lz4|zstd-1|zstd]
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -100,10 +100,13 @@ struct Result {
   std::uint64_t file_bytes = 0;
 };
 
-Result WriteAll(const std::vector<Frame>& frames, int steps, Compression c, const char* path) {
+// Not inlined, so that `valgrind --tool=callgrind --toggle-collect=*WriteAll*` counts it alone.
+[[gnu::noinline]] Result WriteAll(const std::vector<Frame>& frames, int steps, Compression c, int level,
+                const char* path) {
   std::vector<std::uint8_t> memory;
   McapWriterOptions options;
   options.compression = c;
+  options.compression_level = level;
   std::unique_ptr<ByteSink> sink;
   if (path != nullptr) {
     sink = std::make_unique<FileSink>(path);
@@ -128,7 +131,7 @@ Result WriteAll(const std::vector<Frame>& frames, int steps, Compression c, cons
   return Result{CpuSeconds() - start, w.bytes_written()};
 }
 
-int Run(int steps) {
+int Run(int steps, const std::string& only) {
   std::vector<Frame> frames(kDistinctSteps);
   const StepClock clock;
   double start = CpuSeconds();
@@ -170,11 +173,18 @@ int Run(int steps) {
                 floor * 1e6 / double(messages), "-");
   }
   const std::string path = "/tmp/hexswarm_mcap_bench_" + std::to_string(getpid()) + ".mcap";
-  for (Compression c : {Compression::kNone, Compression::kLz4, Compression::kZstd}) {
+  const struct {
+    const char* name;
+    Compression c;
+    int level;
+  } codecs[] = {{"none", Compression::kNone, 0}, {"lz4", Compression::kLz4, 0},
+                {"zstd-1", Compression::kZstd, 1}, {"zstd", Compression::kZstd, 0}};
+  for (const auto& codec : codecs) {
+    if (!only.empty() && only != codec.name) continue;
     for (const char* sink : {"memory", "file"}) {
-      const Result r = WriteAll(frames, steps, c, std::strcmp(sink, "file") == 0 ? path.c_str() : nullptr);
-      std::printf("%-6s %-7s %9.2f %7.2f %8.3f %9.1f %8.3f %10.1f\n",
-                  c == Compression::kNone ? "none" : std::string(CompressionName(c)).c_str(), sink,
+      const Result r = WriteAll(frames, steps, codec.c, codec.level,
+                                std::strcmp(sink, "file") == 0 ? path.c_str() : nullptr);
+      std::printf("%-6s %-7s %9.2f %7.2f %8.3f %9.1f %8.3f %10.1f\n", codec.name, sink,
                   double(r.file_bytes) / 1e6, payload / double(r.file_bytes), r.seconds,
                   payload / 1e6 / r.seconds, r.seconds * 1e6 / double(messages),
                   double(r.file_bytes) / (double(steps) * kDrones));
@@ -189,10 +199,19 @@ int Run(int steps) {
 
 int main(int argc, char** argv) {
   int steps = 500;
-  if (argc == 3 && std::strcmp(argv[1], "--steps") == 0) steps = std::atoi(argv[2]);
-  if (steps <= 0 || (argc != 1 && argc != 3)) {
-    std::fprintf(stderr, "usage: mcap_writer_bench [--steps N]\n");
+  std::string only;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (std::strcmp(argv[i], "--steps") == 0) {
+      steps = std::atoi(argv[i + 1]);
+    } else if (std::strcmp(argv[i], "--codec") == 0) {
+      only = argv[i + 1];
+    } else {
+      steps = 0;
+    }
+  }
+  if (steps <= 0 || argc % 2 == 0) {
+    std::fprintf(stderr, "usage: mcap_writer_bench [--steps N] [--codec none|lz4|zstd-1|zstd]\n");
     return 2;
   }
-  return hexswarm::mcap::Run(steps);
+  return hexswarm::mcap::Run(steps, only);
 }

@@ -181,11 +181,19 @@ void WriteSchema(ByteWriter& w, const Schema& s) { WriteRecord(w, Opcode::kSchem
 void WriteChannel(ByteWriter& w, const Channel& c) { WriteRecord(w, Opcode::kChannel, c); }
 
 void WriteMessage(ByteWriter& w, const MessageView& m) {
-  RecordScope r(w, Opcode::kMessage);
-  w.U16(m.channel_id);
-  w.U32(m.sequence);
-  w.U64(m.log_time);
-  w.U64(m.publish_time);
+  // The hot path of a recording: the prefix and fixed fields in one append.
+  std::uint8_t head[kRecordPrefix + 22];
+  std::size_t at = 0;
+  const auto put = [&](std::uint64_t v, int n) {
+    for (int i = 0; i < n; ++i) head[at++] = static_cast<std::uint8_t>(v >> (8 * i));
+  };
+  put(static_cast<std::uint8_t>(Opcode::kMessage), 1);
+  put(22 + m.data.size, 8);
+  put(m.channel_id, 2);
+  put(m.sequence, 4);
+  put(m.log_time, 8);
+  put(m.publish_time, 8);
+  w.Raw(ByteView(head, sizeof head));
   w.Raw(m.data);
 }
 
@@ -200,11 +208,12 @@ void WriteChunk(ByteWriter& w, const ChunkHead& head, ByteView compressed_record
   w.Raw(compressed_records);
 }
 
-void WriteMessageIndex(ByteWriter& w, const MessageIndexRecord& index) {
+void WriteMessageIndex(ByteWriter& w, std::uint16_t channel_id,
+                       const std::vector<std::pair<std::uint64_t, std::uint64_t>>& entries) {
   RecordScope r(w, Opcode::kMessageIndex);
-  w.U16(index.channel_id);
-  w.U32(static_cast<std::uint32_t>(index.entries.size() * 16));
-  for (const auto& [time, offset] : index.entries) {
+  w.U16(channel_id);
+  w.U32(static_cast<std::uint32_t>(entries.size() * 16));
+  for (const auto& [time, offset] : entries) {
     w.U64(time);
     w.U64(offset);
   }

@@ -43,7 +43,8 @@ void WriteSchema(ByteWriter& w, const Schema& s);
 void WriteChannel(ByteWriter& w, const Channel& c);
 void WriteMessage(ByteWriter& w, const MessageView& m);
 void WriteChunk(ByteWriter& w, const ChunkHead& head, ByteView compressed_records);
-void WriteMessageIndex(ByteWriter& w, const MessageIndexRecord& index);
+void WriteMessageIndex(ByteWriter& w, std::uint16_t channel_id,
+                       const std::vector<std::pair<std::uint64_t, std::uint64_t>>& entries);
 void WriteChunkIndex(ByteWriter& w, const ChunkIndex& c);
 void WriteStatistics(ByteWriter& w, const Statistics& s);
 void WriteMetadata(ByteWriter& w, const Metadata& m);

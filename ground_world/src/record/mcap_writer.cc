@@ -71,7 +71,7 @@ std::uint16_t McapWriter::AddChannel(std::uint16_t schema_id, const std::string&
   ByteWriter w(&chunk_);
   WriteChannel(w, c);
   channels_.push_back(std::move(c));
-  next_sequence_.push_back(0);
+  channel_state_.emplace_back();
   return channels_.back().id;
 }
 
@@ -83,7 +83,7 @@ void McapWriter::Write(std::uint16_t channel_id, std::uint64_t log_time,
   }
   MessageView m;
   m.channel_id = channel_id;
-  m.sequence = next_sequence_[channel_id - 1]++;
+  m.sequence = channel_state_[channel_id - 1].next_sequence++;
   m.log_time = log_time;
   m.publish_time = publish_time;
   m.data = data;
@@ -96,12 +96,14 @@ void McapWriter::Write(const MessageView& message) {
     throw McapError(file_offset_, "Message",
                     "unknown channel id " + std::to_string(message.channel_id));
   }
-  next_sequence_[message.channel_id - 1] = message.sequence + 1;
+  channel_state_[message.channel_id - 1].next_sequence = message.sequence + 1;
   AppendToChunk(message);
 }
 
 void McapWriter::AppendToChunk(const MessageView& m) {
-  chunk_index_[m.channel_id].emplace_back(m.log_time, chunk_.size());
+  ChannelState& channel = channel_state_[m.channel_id - 1];
+  channel.chunk_entries.emplace_back(m.log_time, chunk_.size());
+  ++channel.messages;
   ByteWriter w(&chunk_);
   WriteMessage(w, m);
   if (!chunk_has_messages_) {
@@ -114,14 +116,15 @@ void McapWriter::AppendToChunk(const MessageView& m) {
   stats_.message_start_time = std::min(stats_.message_start_time, m.log_time);
   stats_.message_end_time = std::max(stats_.message_end_time, m.log_time);
   ++stats_.message_count;
-  ++stats_.channel_message_counts[m.channel_id];
   if (chunk_.size() >= options_.chunk_size) CloseChunk();
 }
 
 void McapWriter::CloseChunk() {
   CheckOpen();
   if (chunk_.empty()) return;
-  compressor_->Compress(chunk_, &compressed_);
+  const bool compress = options_.compression != Compression::kNone;
+  if (compress) compressor_->Compress(chunk_, &compressed_);
+  const ByteView records = compress ? ByteView(compressed_) : ByteView(chunk_);
   ChunkHead head;
   head.message_start_time = chunk_has_messages_ ? chunk_start_time_ : 0;
   head.message_end_time = chunk_has_messages_ ? chunk_end_time_ : 0;
@@ -134,16 +137,22 @@ void McapWriter::CloseChunk() {
   index.message_end_time = head.message_end_time;
   index.chunk_start_offset = file_offset_;
   index.compression = head.compression;
-  index.compressed_size = compressed_.size();
+  index.compressed_size = records.size;
   index.uncompressed_size = chunk_.size();
   ByteWriter w(&out_);
-  WriteChunk(w, head, compressed_);
+  WriteChunk(w, head, records);
   index.chunk_length = out_.size();
-  for (auto& [channel, entries] : chunk_index_) {
-    std::stable_sort(entries.begin(), entries.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t i = 0; i < channel_state_.size(); ++i) {
+    auto& entries = channel_state_[i].chunk_entries;
+    if (entries.empty()) continue;
+    const auto by_time = [](const auto& a, const auto& b) { return a.first < b.first; };
+    if (!std::is_sorted(entries.begin(), entries.end(), by_time)) {
+      std::stable_sort(entries.begin(), entries.end(), by_time);
+    }
+    const auto channel = static_cast<std::uint16_t>(i + 1);
     index.message_index_offsets[channel] = file_offset_ + out_.size();
-    WriteMessageIndex(w, MessageIndexRecord{channel, std::move(entries)});
+    WriteMessageIndex(w, channel, entries);
+    entries.clear();
   }
   index.message_index_length = out_.size() - index.chunk_length;
   Emit();
@@ -151,7 +160,6 @@ void McapWriter::CloseChunk() {
   chunk_indexes_.push_back(std::move(index));
   ++stats_.chunk_count;
   chunk_.clear();
-  chunk_index_.clear();
   chunk_has_messages_ = false;
 }
 
@@ -197,6 +205,11 @@ void McapWriter::WriteSummaryGroups(std::vector<SummaryOffset>* offsets) {
 void McapWriter::WriteSummary() {
   stats_.schema_count = static_cast<std::uint16_t>(schemas_.size());
   stats_.channel_count = static_cast<std::uint32_t>(channels_.size());
+  for (std::size_t i = 0; i < channel_state_.size(); ++i) {
+    if (channel_state_[i].messages > 0) {
+      stats_.channel_message_counts[static_cast<std::uint16_t>(i + 1)] = channel_state_[i].messages;
+    }
+  }
   const std::uint64_t summary_start = file_offset_;
   std::vector<SummaryOffset> offsets;
   WriteSummaryGroups(&offsets);

@@ -66,6 +66,7 @@ class McapWriter {
   // Closes the chunk and writes Data End, the summary and the Footer.
   void Close();
 
+  // Counts so far (channel_message_counts is filled in by Close()).
   const Statistics& statistics() const { return stats_; }
   std::uint64_t bytes_written() const { return file_offset_; }
 
@@ -86,7 +87,14 @@ class McapWriter {
   std::vector<std::uint8_t> out_;  // bytes on their way to the sink
   std::vector<Schema> schemas_;
   std::vector<Channel> channels_;
-  std::vector<std::uint32_t> next_sequence_;  // per channel
+  // Per channel (index id - 1): the next sequence number, the messages so
+  // far, and the open chunk's (log_time, offset) entries.
+  struct ChannelState {
+    std::uint32_t next_sequence = 0;
+    std::uint64_t messages = 0;
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> chunk_entries;
+  };
+  std::vector<ChannelState> channel_state_;
 
   // The open chunk.
   std::vector<std::uint8_t> chunk_;
@@ -94,7 +102,6 @@ class McapWriter {
   bool chunk_has_messages_ = false;
   std::uint64_t chunk_start_time_ = 0;
   std::uint64_t chunk_end_time_ = 0;
-  std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunk_index_;
 
   std::vector<ChunkIndex> chunk_indexes_;
   std::vector<MetadataIndex> metadata_indexes_;
