@@ -12,7 +12,7 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libcli11-dev nlohmann-json3-dev libfmt-dev libzstd-dev liblz4-dev \
   libfastrtps-dev libfastcdr-dev fastddsgen cyclonedds-dev cyclonedds-tools \
   python3 python3-matplotlib python3-numpy python3-scipy \
-  libxml2-utils iproute2 procps \
+  libxml2-utils iproute2 procps clang libclang-rt-14-dev \
   nftables iptables podman runc netavark aardvark-dns util-linux podman-compose
 # Node.js and npm run the MCAP cross-check with Foxglove's own reader
 # (tests/record; packages from its package-lock.json, `npm ci`). Debian's
