@@ -52,12 +52,9 @@ add_executable(mcap_writer_bench mcap_writer_bench.cc)
 target_link_libraries(mcap_writer_bench PRIVATE hexswarm::mcap hexswarm::cdr hexswarm::foxglove
   hexswarm::warnings)
 
-# A libFuzzer target of the reader (clang only; off by default).
-option(HEXSWARM_FUZZERS "Build the libFuzzer targets (clang)" OFF)
+# A libFuzzer target of the reader (HEXSWARM_FUZZERS, declared with the
+# library, which it instruments too).
 if(HEXSWARM_FUZZERS)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "HEXSWARM_FUZZERS needs clang (CXX=clang++)")
-  endif()
   add_executable(mcap_reader_fuzz mcap_reader_fuzz.cc)
   target_compile_options(mcap_reader_fuzz PRIVATE -fsanitize=fuzzer)
   target_link_options(mcap_reader_fuzz PRIVATE -fsanitize=fuzzer)
