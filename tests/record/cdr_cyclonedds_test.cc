@@ -3,11 +3,10 @@
 // entity; a `unit` test), and a sample written on a loopback participant and
 // taken raw with dds_takecdr (the serdata DDS sends, encapsulation header
 // and padding included; a `dds` test, its own domain id).
-#include <gtest/gtest.h>
-
 #include <dds/dds.h>
 #include <dds/ddsi/ddsi_cdrstream.h>
 #include <dds/ddsi/ddsi_serdata.h>
+#include <gtest/gtest.h>
 
 #include <cstring>
 
@@ -26,7 +25,9 @@ using Bytes = std::vector<std::uint8_t>;
 const dds_topic_descriptor_t* Descriptor(const MapDelta&) { return &hexswarm_msg_MapDelta_desc; }
 const dds_topic_descriptor_t* Descriptor(const Intent&) { return &hexswarm_msg_Intent_desc; }
 const dds_topic_descriptor_t* Descriptor(const Tick&) { return &hexswarm_msg_Tick_desc; }
-const dds_topic_descriptor_t* Descriptor(const Observation&) { return &hexswarm_msg_Observation_desc; }
+const dds_topic_descriptor_t* Descriptor(const Observation&) {
+  return &hexswarm_msg_Observation_desc;
+}
 const dds_topic_descriptor_t* Descriptor(const MoveReport&) { return &hexswarm_msg_Move_desc; }
 const dds_topic_descriptor_t* Descriptor(const Heartbeat&) { return &hexswarm_msg_Heartbeat_desc; }
 
@@ -88,8 +89,8 @@ class CdrCycloneLoopback : public ::testing::Test {
     EXPECT_EQ(dds_write(writer, &wire), DDS_RETCODE_OK);
     struct ddsi_serdata* serdata = nullptr;
     dds_sample_info_t info;
-    const bool got = testing::RepeatUntil([&] {},
-        [&] { return dds_takecdr(reader, &serdata, 1, &info, DDS_ANY_STATE) == 1; });
+    const bool got = testing::RepeatUntil(
+        [&] {}, [&] { return dds_takecdr(reader, &serdata, 1, &info, DDS_ANY_STATE) == 1; });
     Bytes bytes;
     if (got) {
       bytes.resize(ddsi_serdata_size(serdata));

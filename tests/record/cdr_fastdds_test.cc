@@ -1,9 +1,8 @@
 // Our CDR bytes equal Fast DDS's: the fastddsgen-generated PubSubTypes
 // serialize the same values into a SerializedPayload_t (encapsulation header
 // included), and we decode what Fast DDS wrote.
-#include <gtest/gtest.h>
-
 #include <fastdds/rtps/common/SerializedPayload.h>
+#include <gtest/gtest.h>
 
 #include "cdr_vendor_samples.h"
 #include "hexswarm/record/cdr.h"

@@ -1,9 +1,10 @@
 // The CDR layout of our messages (XCDR1, little endian) and its decoder's
 // refusals. Byte-for-byte equality with the vendors is in
 // cdr_fastdds_test.cc and cdr_cyclonedds_test.cc.
+#include "hexswarm/record/cdr.h"
+
 #include <gtest/gtest.h>
 
-#include "hexswarm/record/cdr.h"
 #include "test_messages.h"
 
 namespace hexswarm::cdr {
@@ -29,9 +30,9 @@ TEST(Cdr, MapDeltaLayoutPadsEachCellToFourBytes) {
   d.sender_cell = -1;
   d.resync_since = -1;
   d.cells = {CellUpdate{0x0102, CellState::kVisited}, CellUpdate{7, CellState::kObstacle}};
-  const Bytes want{0, 1, 0, 0,  1, 0, 0, 0,  2, 0, 0, 0,  3, 0, 0, 0,  0xFF, 0xFF, 0xFF, 0xFF,
-                   0xFF, 0xFF, 0xFF, 0xFF,  2, 0, 0, 0,  0x02, 0x01, 0, 0,  2, 0, 0, 0,
-                   7, 0, 0, 0,  3};
+  const Bytes want{0,    1,    0,    0,    1,    0,    0,    0,    2,    0,    0, 0, 3, 0,
+                   0,    0,    0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 2, 0, 0, 0,
+                   0x02, 0x01, 0,    0,    2,    0,    0,    0,    7,    0,    0, 0, 3};
   EXPECT_EQ(Encode(d), want);
 }
 

@@ -1,12 +1,11 @@
 // The Foxglove JSON messages conform to the published schemas they are
 // recorded under, and carry what the structs say.
+#include "hexswarm/record/foxglove.h"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
-
 #include <string>
-
-#include "hexswarm/record/foxglove.h"
 
 namespace hexswarm::foxglove {
 namespace {
@@ -118,7 +117,8 @@ TEST(Foxglove, GridPacksVisitsAndObstacles) {
         wide ? std::vector<std::uint32_t>{0, 1, 300, 65535, 5, 255}
              : std::vector<std::uint32_t>{0, 1, 255, 255, 5, 255};
     for (std::size_t i = 0; i < 6; ++i) {
-      const std::uint32_t v = wide ? data[i * stride] | data[i * stride + 1] << 8 : data[i * stride];
+      const std::uint32_t v =
+          wide ? data[i * stride] | data[i * stride + 1] << 8 : data[i * stride];
       EXPECT_EQ(v, want[i]) << i;
       EXPECT_EQ(data[i * stride + stride - 1], SampleGrid(wide).obstacle[i]) << i;
     }
@@ -131,7 +131,8 @@ TEST(Foxglove, GridPacksVisitsAndObstacles) {
 TEST(Foxglove, SceneDrawsDronesTargetsAndBorders) {
   SceneFrame s;
   s.time_ns = 7;
-  s.drones = {DroneMarker{4, 1.5, 2.5, true, 3.5, 4.5, true}, DroneMarker{9, 0, 0, false, 0, 0, false}};
+  s.drones = {DroneMarker{4, 1.5, 2.5, true, 3.5, 4.5, true},
+              DroneMarker{9, 0, 0, false, 0, 0, false}};
   s.borders = {Segment{0, 0, 5, 0}, Segment{5, 0, 5, 5}};
   const std::string m = EncodeScene(s);
   ExpectConforms(m, SceneUpdateSchema());
@@ -151,7 +152,8 @@ TEST(Foxglove, SceneDrawsDronesTargetsAndBorders) {
 }
 
 TEST(Foxglove, EventsAndMetricsConform) {
-  const std::string e = EncodeEvent(Event{3'000'000'000, EventLevel::kWarning, "link", "drone 4 lost its link"});
+  const std::string e =
+      EncodeEvent(Event{3'000'000'000, EventLevel::kWarning, "link", "drone 4 lost its link"});
   ExpectConforms(e, LogSchema());
   EXPECT_EQ(json::parse(e)["name"], "link");
   EXPECT_EQ(json::parse(e)["level"], 3);

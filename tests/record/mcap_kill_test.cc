@@ -44,8 +44,8 @@ namespace {
 }
 
 TEST(McapKill, AKilledRecordingKeepsItsCompleteChunks) {
-  const std::string path = ::testing::TempDir() + "/hexswarm_mcap_kill_" +
-                           std::to_string(::getpid()) + ".mcap";
+  const std::string path =
+      ::testing::TempDir() + "/hexswarm_mcap_kill_" + std::to_string(::getpid()) + ".mcap";
   int fds[2];
   ASSERT_EQ(::pipe(fds), 0);
   const pid_t child = ::fork();

@@ -132,8 +132,8 @@ TEST(McapReaderErrors, RecoveryReadsEveryCompleteChunk) {
   ASSERT_NE(data_end, 0u);
   // Cut just after each chunk's message indexes, and one byte before.
   for (const ChunkIndex& c : whole.chunk_indexes()) {
-    const std::size_t end = static_cast<std::size_t>(c.chunk_start_offset + c.chunk_length +
-                                                      c.message_index_length);
+    const std::size_t end =
+        static_cast<std::size_t>(c.chunk_start_offset + c.chunk_length + c.message_index_length);
     const Bytes cut(file.begin(), file.begin() + static_cast<long>(end));
     EXPECT_THROW(McapReader::Open(cut), McapError);
     McapReadOptions recover;
@@ -152,7 +152,8 @@ TEST(McapReaderErrors, RecoveryReadsEveryCompleteChunk) {
     EXPECT_EQ(r.report().messages, messages);
     EXPECT_EQ(r.statistics().message_count, messages);
 
-    const Bytes short_cut(file.begin(), file.begin() + static_cast<long>(c.chunk_start_offset + c.chunk_length - 1));
+    const Bytes short_cut(
+        file.begin(), file.begin() + static_cast<long>(c.chunk_start_offset + c.chunk_length - 1));
     const McapReader s = McapReader::Open(short_cut, recover);
     EXPECT_EQ(s.report().chunks, chunks - 1);
     EXPECT_LE(s.report().valid_bytes, c.chunk_start_offset);

@@ -69,10 +69,12 @@ TEST_P(McapRoundTrip, FiltersByChannelAndCountsSequences) {
   const auto file = WriteSample(GetParam(), 10);
   const McapReader r = McapReader::Open(file);
   std::vector<std::uint32_t> sequences;
-  r.ForEachMessage([&](const MessageView& m) {
-    EXPECT_EQ(m.channel_id, 3);
-    sequences.push_back(m.sequence);
-  }, {3});
+  r.ForEachMessage(
+      [&](const MessageView& m) {
+        EXPECT_EQ(m.channel_id, 3);
+        sequences.push_back(m.sequence);
+      },
+      {3});
   EXPECT_EQ(sequences, (std::vector<std::uint32_t>{0, 1, 2, 3, 4}));
 }
 
@@ -87,7 +89,8 @@ TEST(McapWriter, SortsMessagesWrittenOutOfOrder) {
     McapWriter w(std::make_unique<MemorySink>(&file));
     const auto c = w.AddChannel(0, "/x", "json");
     for (std::uint64_t t : {30u, 10u, 20u, 10u}) {
-      const std::vector<std::uint8_t> d{static_cast<std::uint8_t>(t), static_cast<std::uint8_t>(file.size())};
+      const std::vector<std::uint8_t> d{static_cast<std::uint8_t>(t),
+                                        static_cast<std::uint8_t>(file.size())};
       w.Write(c, t, t, d);
     }
   }  // the destructor finishes the file

@@ -2,12 +2,12 @@
 #ifndef HEXSWARM_TESTS_RECORD_MCAP_TEST_FILES_H_
 #define HEXSWARM_TESTS_RECORD_MCAP_TEST_FILES_H_
 
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "hexswarm/record/mcap_writer.h"
 
@@ -38,9 +38,11 @@ inline std::vector<std::uint8_t> WriteSample(Compression compression, int steps,
   options.chunk_size = chunk_size;
   McapWriter w(std::make_unique<MemorySink>(&file), options);
   const std::string idl = "module m { struct A { long x; }; };";
-  const std::uint16_t s1 = w.AddSchema("m::A", "omgidl", ByteView(reinterpret_cast<const std::uint8_t*>(idl.data()), idl.size()));
+  const std::uint16_t s1 = w.AddSchema(
+      "m::A", "omgidl", ByteView(reinterpret_cast<const std::uint8_t*>(idl.data()), idl.size()));
   const std::string js = R"({"type":"object"})";
-  const std::uint16_t s2 = w.AddSchema("j.B", "jsonschema", ByteView(reinterpret_cast<const std::uint8_t*>(js.data()), js.size()));
+  const std::uint16_t s2 = w.AddSchema(
+      "j.B", "jsonschema", ByteView(reinterpret_cast<const std::uint8_t*>(js.data()), js.size()));
   w.WriteMetadata(Metadata{"run", {{"seed", "7"}, {"algorithm", "whrnn-src"}}});
   const std::uint16_t c1 = w.AddChannel(s1, "/a", "cdr", {{"partition", "zone0"}});
   const std::uint16_t c2 = w.AddChannel(s2, "/b", "json");

@@ -3,7 +3,8 @@
 // a SceneUpdate of 200 drones and a metrics sample (JSON). Payloads are
 // encoded once up front (20 distinct steps, cycled; the encoding is timed on
 // its own), then written with zstd (its default level 3, and level 1), lz4
-// and no compression into memory and into a file. Times are CPU time (user + system) of this process.
+// and no compression into memory and into a file. Times are CPU time (user + system) of this
+// process.
 //   mcap_writer_bench [--steps N] [--codec none|lz4|zstd-1|zstd]
 #include <sys/resource.h>
 #include <unistd.h>
@@ -49,7 +50,8 @@ void AddCdrMessages(int step, Frame* f) {
   for (int d = 0; d < kDrones; ++d) {
     const CellIndex cell = (d * 50 + step) % (kSide * kSide);
     f->messages.emplace_back(1, cdr::Encode(Observation{d, step, cell, std::uint8_t(d % 7), true}));
-    f->messages.emplace_back(2, cdr::Encode(MoveReport{Move{d, step, cell + 1}, tick.sent[d], 120, 44, 0}));
+    f->messages.emplace_back(
+        2, cdr::Encode(MoveReport{Move{d, step, cell + 1}, tick.sent[d], 120, 44, 0}));
     MapDelta delta{d, std::uint32_t(step), step, cell, -1, {}};
     for (int k = 0; k < 6 + (d + step) % 8; ++k) {
       delta.cells.push_back(CellUpdate{(cell + k * 101) % (kSide * kSide), CellState(1 + k % 2)});
@@ -91,7 +93,8 @@ void AddJsonMessages(int step, std::uint64_t t, Frame* f) {
   m.coverage_percent = step * 0.5;
   f->messages.emplace_back(7, Bytes(foxglove::EncodeMetrics(m)));
   if (step % 10 == 0) {
-    f->messages.emplace_back(8, Bytes(foxglove::EncodeEvent({t, foxglove::EventLevel::kInfo, "run", "step"})));
+    f->messages.emplace_back(
+        8, Bytes(foxglove::EncodeEvent({t, foxglove::EventLevel::kInfo, "run", "step"})));
   }
 }
 
@@ -101,8 +104,8 @@ struct Result {
 };
 
 // Not inlined, so that `valgrind --tool=callgrind --toggle-collect=*WriteAll*` counts it alone.
-[[gnu::noinline]] Result WriteAll(const std::vector<Frame>& frames, int steps, Compression c, int level,
-                const char* path) {
+[[gnu::noinline]] Result WriteAll(const std::vector<Frame>& frames, int steps, Compression c,
+                                  int level, const char* path) {
   std::vector<std::uint8_t> memory;
   McapWriterOptions options;
   options.compression = c;
@@ -149,12 +152,14 @@ int Run(int steps, const std::string& only) {
     }
   }
   const std::size_t per_step = frames[0].messages.size();
-  std::printf("frame stream: %d drones, %dx%d grid, %d steps, %llu messages (%zu per step), "
-              "%.1f MB of payload (%.1f kB per step)\n",
-              kDrones, kSide, kSide, steps, static_cast<unsigned long long>(messages), per_step,
-              payload / 1e6, payload / 1e3 / steps);
-  std::printf("encoding, per step: CDR %.0f us (%zu messages), JSON %.0f us (grid, scene, metrics)\n",
-              cdr_seconds / kDistinctSteps * 1e6, per_step - 3, json_seconds / kDistinctSteps * 1e6);
+  std::printf(
+      "frame stream: %d drones, %dx%d grid, %d steps, %llu messages (%zu per step), "
+      "%.1f MB of payload (%.1f kB per step)\n",
+      kDrones, kSide, kSide, steps, static_cast<unsigned long long>(messages), per_step,
+      payload / 1e6, payload / 1e3 / steps);
+  std::printf(
+      "encoding, per step: CDR %.0f us (%zu messages), JSON %.0f us (grid, scene, metrics)\n",
+      cdr_seconds / kDistinctSteps * 1e6, per_step - 3, json_seconds / kDistinctSteps * 1e6);
   std::printf("%-6s %-7s %9s %7s %8s %9s %8s %10s\n", "codec", "sink", "file MB", "ratio", "CPU s",
               "MB/s", "us/msg", "B/drone-step");
   {
@@ -177,8 +182,10 @@ int Run(int steps, const std::string& only) {
     const char* name;
     Compression c;
     int level;
-  } codecs[] = {{"none", Compression::kNone, 0}, {"lz4", Compression::kLz4, 0},
-                {"zstd-1", Compression::kZstd, 1}, {"zstd", Compression::kZstd, 0}};
+  } codecs[] = {{"none", Compression::kNone, 0},
+                {"lz4", Compression::kLz4, 0},
+                {"zstd-1", Compression::kZstd, 1},
+                {"zstd", Compression::kZstd, 0}};
   for (const auto& codec : codecs) {
     if (!only.empty() && only != codec.name) continue;
     for (const char* sink : {"memory", "file"}) {

@@ -16,8 +16,8 @@ void AppendBase64(const std::uint8_t* data, std::size_t size, std::string* out_s
   out.reserve(out.size() + (size + 2) / 3 * 4);
   std::size_t i = 0;
   for (; i + 3 <= size; i += 3) {
-    const std::uint32_t v = std::uint32_t{data[i]} << 16 | std::uint32_t{data[i + 1]} << 8 |
-                            data[i + 2];
+    const std::uint32_t v =
+        std::uint32_t{data[i]} << 16 | std::uint32_t{data[i + 1]} << 8 | data[i + 2];
     out += kAlphabet[v >> 18];
     out += kAlphabet[(v >> 12) & 63];
     out += kAlphabet[(v >> 6) & 63];
@@ -25,7 +25,8 @@ void AppendBase64(const std::uint8_t* data, std::size_t size, std::string* out_s
   }
   if (i < size) {
     const bool two = i + 1 < size;
-    const std::uint32_t v = std::uint32_t{data[i]} << 16 | (two ? std::uint32_t{data[i + 1]} << 8 : 0);
+    const std::uint32_t v =
+        std::uint32_t{data[i]} << 16 | (two ? std::uint32_t{data[i + 1]} << 8 : 0);
     out += kAlphabet[v >> 18];
     out += kAlphabet[(v >> 12) & 63];
     out += two ? kAlphabet[(v >> 6) & 63] : '=';

@@ -52,8 +52,10 @@ std::uint32_t CdrReader::SequenceLength(std::size_t bound, std::size_t element_s
   std::uint32_t n = 0;
   U32(n);
   if (n > bound) {
-    throw CdrError(at, std::string(what) + " of " + std::to_string(n) + " elements exceeds the "
-                   "IDL bound " + std::to_string(bound));
+    throw CdrError(at, std::string(what) + " of " + std::to_string(n) +
+                           " elements exceeds the "
+                           "IDL bound " +
+                           std::to_string(bound));
   }
   if (n > 0 && (size_ - pos_) / element_size < n - 1) {
     throw CdrError(at, std::string(what) + " of " + std::to_string(n) +
@@ -173,9 +175,11 @@ void Encode(const Observation& m, std::vector<std::uint8_t>* out) { EncodeAny(m,
 void Encode(const MoveReport& m, std::vector<std::uint8_t>* out) { EncodeAny(m, out); }
 void Encode(const Heartbeat& m, std::vector<std::uint8_t>* out) { EncodeAny(m, out); }
 
-#define HEXSWARM_CDR_DECODE(T) \
-  template <> \
-  T Decode<T>(const std::uint8_t* data, std::size_t size) { return DecodeAny<T>(data, size); }
+#define HEXSWARM_CDR_DECODE(T)                              \
+  template <>                                               \
+  T Decode<T>(const std::uint8_t* data, std::size_t size) { \
+    return DecodeAny<T>(data, size);                        \
+  }
 HEXSWARM_CDR_DECODE(MapDelta)
 HEXSWARM_CDR_DECODE(Intent)
 HEXSWARM_CDR_DECODE(Tick)

@@ -26,7 +26,9 @@ class CdrWriter {
   void U8(const std::uint8_t& v) { out_->push_back(v); }
   void Bool(const bool& v) { out_->push_back(v ? 1 : 0); }
   template <typename E>
-  void Enum8(const E& v) { U8(static_cast<std::uint8_t>(v)); }
+  void Enum8(const E& v) {
+    U8(static_cast<std::uint8_t>(v));
+  }
   void U32(const std::uint32_t& v) { Put(v, 4); }
   void I32(const std::int32_t& v) { Put(static_cast<std::uint32_t>(v), 4); }
   void U64(const std::uint64_t& v) { Put(v, 8); }
@@ -57,15 +59,17 @@ class CdrReader {
   void U8(std::uint8_t& v) { v = static_cast<std::uint8_t>(Get(1)); }
   void Bool(bool& v);
   template <typename E>
-  void Enum8(E& v) { v = static_cast<E>(Get(1)); }
+  void Enum8(E& v) {
+    v = static_cast<E>(Get(1));
+  }
   void U32(std::uint32_t& v) { v = static_cast<std::uint32_t>(Get(4)); }
   void I32(std::int32_t& v) { v = static_cast<std::int32_t>(Get(4)); }
   void U64(std::uint64_t& v) { v = Get(8); }
   // The length is at most `bound`, and `element_size` bytes each must fit in
   // what is left: checked before anything is allocated.
   template <typename T, typename F>
-  void Sequence(std::vector<T>& v, std::size_t bound, std::size_t element_size,
-                const char* what, F&& element) {
+  void Sequence(std::vector<T>& v, std::size_t bound, std::size_t element_size, const char* what,
+                F&& element) {
     v.resize(SequenceLength(bound, element_size, what));
     for (T& e : v) element(e);
   }

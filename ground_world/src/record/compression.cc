@@ -34,8 +34,8 @@ void GrowIfFull(std::vector<std::uint8_t>* out, std::size_t produced, std::uint6
     Fail(offset, std::string(codec) + " data decompresses to more than the chunk's " +
                      "uncompressed_size " + std::to_string(expected));
   }
-  Fail(offset, std::string(codec) + " data ends inside a frame after " +
-                   std::to_string(produced) + " bytes");
+  Fail(offset, std::string(codec) + " data ends inside a frame after " + std::to_string(produced) +
+                   " bytes");
 }
 
 void CheckSize(std::size_t produced, std::uint64_t expected, std::uint64_t offset,
@@ -69,8 +69,7 @@ std::vector<std::uint8_t> DecompressZstd(ByteView in, std::uint64_t expected,
   return out;
 }
 
-std::vector<std::uint8_t> DecompressLz4(ByteView in, std::uint64_t expected,
-                                        std::uint64_t offset) {
+std::vector<std::uint8_t> DecompressLz4(ByteView in, std::uint64_t expected, std::uint64_t offset) {
   LZ4F_dctx* raw = nullptr;
   if (LZ4F_isError(LZ4F_createDecompressionContext(&raw, LZ4F_VERSION))) {
     Fail(offset, "lz4: cannot create a context");

@@ -17,7 +17,10 @@ std::string EncodeMetrics(const MetricsSample& sample) {
   j.BeginObject().Key("timestamp");
   WriteTime(j, sample.time_ns);
   j.Key("step").Integer(sample.step).Key("coverage_percent").Number(sample.coverage_percent);
-  j.Key("visited_cells").Unsigned(sample.visited_cells).Key("free_cells").Unsigned(sample.free_cells);
+  j.Key("visited_cells")
+      .Unsigned(sample.visited_cells)
+      .Key("free_cells")
+      .Unsigned(sample.free_cells);
   j.Key("redundant_visits").Unsigned(sample.redundant_visits);
   j.Key("messages").Unsigned(sample.messages).Key("bytes").Unsigned(sample.bytes);
   j.Key("live_drones").Unsigned(sample.live_drones).EndObject();

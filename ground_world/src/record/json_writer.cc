@@ -107,7 +107,11 @@ std::string& JsonWriter::RawValue() {
 }
 
 void WriteTime(JsonWriter& j, std::uint64_t ns) {
-  j.BeginObject().Key("sec").Unsigned(ns / 1'000'000'000u).Key("nsec").Unsigned(ns % 1'000'000'000u);
+  j.BeginObject()
+      .Key("sec")
+      .Unsigned(ns / 1'000'000'000u)
+      .Key("nsec")
+      .Unsigned(ns % 1'000'000'000u);
   j.EndObject();
 }
 

@@ -35,7 +35,8 @@ void CheckMessage(const ScanState& s, const ChunkContents* staged, const Message
 }
 
 void CountMessage(ScanState* s, const MessageLoc& loc) {
-  if (s->stats.message_count == 0) s->stats.message_start_time = s->stats.message_end_time = loc.log_time;
+  if (s->stats.message_count == 0)
+    s->stats.message_start_time = s->stats.message_end_time = loc.log_time;
   s->stats.message_start_time = std::min(s->stats.message_start_time, loc.log_time);
   s->stats.message_end_time = std::max(s->stats.message_end_time, loc.log_time);
   ++s->stats.message_count;
@@ -52,8 +53,9 @@ void Stage(std::map<std::uint16_t, Record>* staged, Record record, std::uint64_t
   if (it == staged->end()) {
     staged->emplace(id, std::move(record));
   } else if (!(it->second == record)) {
-    throw McapError(offset, name, std::string(name) + " " + std::to_string(id) +
-                                      " differs from an earlier one with that id");
+    throw McapError(
+        offset, name,
+        std::string(name) + " " + std::to_string(id) + " differs from an earlier one with that id");
   }
 }
 
@@ -64,15 +66,20 @@ void ReadChunkRecords(const ScanState& s, const ChunkRecord& chunk, ByteView dat
   while (pos < data.size) {
     const RecordView r = NextRecord(data, 0, &pos);
     switch (static_cast<Opcode>(r.opcode)) {
-      case Opcode::kSchema: Stage(&c->schemas, ParseSchema(r), r.offset, "Schema"); break;
-      case Opcode::kChannel: Stage(&c->channels, ParseChannel(r), r.offset, "Channel"); break;
+      case Opcode::kSchema:
+        Stage(&c->schemas, ParseSchema(r), r.offset, "Schema");
+        break;
+      case Opcode::kChannel:
+        Stage(&c->channels, ParseChannel(r), r.offset, "Channel");
+        break;
       case Opcode::kMessage: {
         const MessageView m = ParseMessage(r);
         CheckMessage(s, c, m, r.offset);
-        if (m.log_time < chunk.head.message_start_time || m.log_time > chunk.head.message_end_time) {
-          throw McapError(r.offset, "Message",
-                          "log_time " + std::to_string(m.log_time) +
-                              " lies outside the chunk's message times");
+        if (m.log_time < chunk.head.message_start_time ||
+            m.log_time > chunk.head.message_end_time) {
+          throw McapError(
+              r.offset, "Message",
+              "log_time " + std::to_string(m.log_time) + " lies outside the chunk's message times");
         }
         c->messages.push_back(MessageLoc{m.log_time, r.offset, chunk_no, m.channel_id});
         c->entries[m.channel_id].emplace_back(m.log_time, r.offset);
@@ -93,12 +100,11 @@ void CheckChunkTimes(const ChunkRecord& chunk, const ChunkContents& c, std::uint
     hi = i == 0 ? c.messages[i].log_time : std::max(hi, c.messages[i].log_time);
   }
   if (lo != chunk.head.message_start_time || hi != chunk.head.message_end_time) {
-    throw McapError(offset, "Chunk",
-                    "message_start_time/message_end_time " +
-                        std::to_string(chunk.head.message_start_time) + "/" +
-                        std::to_string(chunk.head.message_end_time) +
-                        " differ from its messages' " + std::to_string(lo) + "/" +
-                        std::to_string(hi));
+    throw McapError(
+        offset, "Chunk",
+        "message_start_time/message_end_time " + std::to_string(chunk.head.message_start_time) +
+            "/" + std::to_string(chunk.head.message_end_time) + " differ from its messages' " +
+            std::to_string(lo) + "/" + std::to_string(hi));
   }
 }
 
@@ -130,13 +136,15 @@ ChunkContents DecodeChunk(const ScanState& s, const RecordView& r, const ChunkRe
 // them against the chunk's messages.
 void ReadMessageIndexes(ScanState* s, std::size_t* pos, const IndexEntries& actual) {
   ChunkIndex& index = s->chunk_indexes.back();
-  while (*pos < s->file.size && s->file.data[*pos] == static_cast<std::uint8_t>(Opcode::kMessageIndex)) {
+  while (*pos < s->file.size &&
+         s->file.data[*pos] == static_cast<std::uint8_t>(Opcode::kMessageIndex)) {
     const RecordView r = NextRecord(s->file, 0, pos);
     MessageIndexRecord mi = ParseMessageIndex(r);
     const auto it = actual.find(mi.channel_id);
     if (it == actual.end()) {
-      throw McapError(r.offset, "Message Index", "channel " + std::to_string(mi.channel_id) +
-                                                     " has no message in the chunk before");
+      throw McapError(
+          r.offset, "Message Index",
+          "channel " + std::to_string(mi.channel_id) + " has no message in the chunk before");
     }
     if (!index.message_index_offsets.emplace(mi.channel_id, r.offset).second) {
       throw McapError(r.offset, "Message Index",
@@ -154,10 +162,10 @@ void ReadMessageIndexes(ScanState* s, std::size_t* pos, const IndexEntries& actu
     s->report.valid_bytes = *pos;
   }
   if (!index.message_index_offsets.empty() && index.message_index_offsets.size() != actual.size()) {
-    throw McapError(*pos, "Message Index", "the chunk before has messages on " +
-                                               std::to_string(actual.size()) +
-                                               " channels but indexes for " +
-                                               std::to_string(index.message_index_offsets.size()));
+    throw McapError(*pos, "Message Index",
+                    "the chunk before has messages on " + std::to_string(actual.size()) +
+                        " channels but indexes for " +
+                        std::to_string(index.message_index_offsets.size()));
   }
 }
 
@@ -187,8 +195,10 @@ void ScanChunk(ScanState* s, const RecordView& r, std::size_t* pos) {
 void CheckDataEnd(ScanState* s, const RecordView& r) {
   const std::uint32_t want = ParseDataEnd(r);
   if (want != 0) {
-    const std::uint32_t got = ComputeCrc32(ByteView(s->file.data, static_cast<std::size_t>(r.offset)));
-    if (got != want) throw McapError(r.offset, "Data End", "data_section_crc does not match the data section");
+    const std::uint32_t got =
+        ComputeCrc32(ByteView(s->file.data, static_cast<std::size_t>(r.offset)));
+    if (got != want)
+      throw McapError(r.offset, "Data End", "data_section_crc does not match the data section");
   }
 }
 
@@ -198,21 +208,24 @@ void AddSchema(ScanState* s, Schema schema, std::uint64_t offset) {
   if (schema.id == 0) return;  // invalid; the specification says to ignore it
   const auto [it, added] = s->schemas.emplace(schema.id, schema);
   if (!added && !(it->second == schema)) {
-    throw McapError(offset, "Schema", "schema " + std::to_string(schema.id) +
-                                          " differs from an earlier one with that id");
+    throw McapError(
+        offset, "Schema",
+        "schema " + std::to_string(schema.id) + " differs from an earlier one with that id");
   }
 }
 
 void AddChannel(ScanState* s, Channel channel, std::uint64_t offset) {
   if (channel.schema_id != 0 && s->schemas.count(channel.schema_id) == 0) {
-    throw McapError(offset, "Channel", "channel " + std::to_string(channel.id) +
-                                           " names schema " + std::to_string(channel.schema_id) +
-                                           ", which no earlier Schema record defines");
+    throw McapError(offset, "Channel",
+                    "channel " + std::to_string(channel.id) + " names schema " +
+                        std::to_string(channel.schema_id) +
+                        ", which no earlier Schema record defines");
   }
   const auto [it, added] = s->channels.emplace(channel.id, channel);
   if (!added && !(it->second == channel)) {
-    throw McapError(offset, "Channel", "channel " + std::to_string(channel.id) +
-                                           " differs from an earlier one with that id");
+    throw McapError(
+        offset, "Channel",
+        "channel " + std::to_string(channel.id) + " differs from an earlier one with that id");
   }
 }
 
@@ -228,21 +241,29 @@ void ScanDataSection(ScanState* s) {
     if (pos == s->file.size) throw McapError(pos, "", "the file ends before its Data End record");
     const RecordView r = NextRecord(s->file, 0, &pos);
     switch (static_cast<Opcode>(r.opcode)) {
-      case Opcode::kSchema: AddSchema(s, ParseSchema(r), r.offset); break;
-      case Opcode::kChannel: AddChannel(s, ParseChannel(r), r.offset); break;
+      case Opcode::kSchema:
+        AddSchema(s, ParseSchema(r), r.offset);
+        break;
+      case Opcode::kChannel:
+        AddChannel(s, ParseChannel(r), r.offset);
+        break;
       case Opcode::kMessage: {
         const MessageView m = ParseMessage(r);
         CheckMessage(*s, nullptr, m, r.offset);
         CountMessage(s, MessageLoc{m.log_time, r.offset, kNoChunk, m.channel_id});
         break;
       }
-      case Opcode::kChunk: ScanChunk(s, r, &pos); continue;
+      case Opcode::kChunk:
+        ScanChunk(s, r, &pos);
+        continue;
       case Opcode::kMetadata:
         s->metadata.push_back(ParseMetadata(r));
         s->metadata_indexes.push_back(MetadataIndex{r.offset, r.size(), s->metadata.back().name});
         ++s->stats.metadata_count;
         break;
-      case Opcode::kAttachment: ++s->stats.attachment_count; break;
+      case Opcode::kAttachment:
+        ++s->stats.attachment_count;
+        break;
       case Opcode::kDataEnd:
         CheckDataEnd(s, r);
         s->data_end = pos;

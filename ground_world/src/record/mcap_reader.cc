@@ -26,8 +26,9 @@ void CheckLeadingMagic(ByteView file) {
 void CheckTrailingMagic(ByteView file) {
   const std::size_t min = 2 * sizeof kMagic + kRecordPrefix + kFooterRecordSize;
   if (file.size < min) {
-    throw McapError(file.size, "", "file of " + std::to_string(file.size) +
-                                       " bytes is too short for an MCAP file (truncated?)");
+    throw McapError(file.size, "",
+                    "file of " + std::to_string(file.size) +
+                        " bytes is too short for an MCAP file (truncated?)");
   }
   if (std::memcmp(file.data + file.size - sizeof kMagic, kMagic, sizeof kMagic) != 0) {
     throw McapError(file.size - sizeof kMagic, "",
@@ -39,8 +40,9 @@ void CheckTrailingMagic(ByteView file) {
 void Finish(ScanState* s) {
   s->stats.schema_count = static_cast<std::uint16_t>(s->schemas.size());
   s->stats.channel_count = static_cast<std::uint32_t>(s->channels.size());
-  std::stable_sort(s->messages.begin(), s->messages.end(),
-                   [](const MessageLoc& a, const MessageLoc& b) { return a.log_time < b.log_time; });
+  std::stable_sort(
+      s->messages.begin(), s->messages.end(),
+      [](const MessageLoc& a, const MessageLoc& b) { return a.log_time < b.log_time; });
 }
 
 // Recovery: the scan keeps what it committed before the fault.
@@ -70,8 +72,8 @@ const std::vector<std::uint8_t>& CachedChunk(const ScanState& s, std::uint32_t c
     }
   }
   const ChunkRecord& c = s.chunks[chunk];
-  cache.emplace_front(chunk, Decompress(c.head.compression, c.records, c.head.uncompressed_size,
-                                        c.records_offset));
+  cache.emplace_front(
+      chunk, Decompress(c.head.compression, c.records, c.head.uncompressed_size, c.records_offset));
   if (cache.size() > kChunkCacheSize) cache.pop_back();
   return cache.front().second;
 }
@@ -132,11 +134,11 @@ void McapReader::ForEachMessage(const std::function<void(const MessageView&)>& v
                                 const std::vector<std::uint16_t>& channels) const {
   const ScanState& s = *state_;
   for (const MessageLoc& loc : s.messages) {
-    if (!channels.empty() && std::find(channels.begin(), channels.end(), loc.channel) == channels.end()) {
+    if (!channels.empty() &&
+        std::find(channels.begin(), channels.end(), loc.channel) == channels.end()) {
       continue;
     }
-    const ByteView region =
-        loc.chunk == kNoChunk ? s.file : ByteView(CachedChunk(s, loc.chunk));
+    const ByteView region = loc.chunk == kNoChunk ? s.file : ByteView(CachedChunk(s, loc.chunk));
     std::size_t pos = static_cast<std::size_t>(loc.offset);
     visit(ParseMessage(NextRecord(region, 0, &pos)));
   }

@@ -23,7 +23,6 @@ class RecordScope {
   std::size_t at_;
 };
 
-
 // The two directions of one field list: Out writes each field, In reads it.
 // Ref<T> is `const T` for Out and `T` for In.
 struct Out {
@@ -155,9 +154,9 @@ Record ParseRecord(const RecordView& r) {
 
 std::string OpcodeName(std::uint8_t opcode) {
   static const char* const kNames[] = {
-      "Header",     "Footer",     "Schema",         "Channel",     "Message",
-      "Chunk",      "Message Index", "Chunk Index", "Attachment",  "Attachment Index",
-      "Statistics", "Metadata",   "Metadata Index", "Summary Offset", "Data End"};
+      "Header",     "Footer",        "Schema",         "Channel",        "Message",
+      "Chunk",      "Message Index", "Chunk Index",    "Attachment",     "Attachment Index",
+      "Statistics", "Metadata",      "Metadata Index", "Summary Offset", "Data End"};
   if (opcode >= 0x01 && opcode <= 0x0F) return kNames[opcode - 1];
   static const char kHex[] = "0123456789abcdef";
   return std::string("opcode 0x") + kHex[opcode >> 4] + kHex[opcode & 0xF];
@@ -165,9 +164,12 @@ std::string OpcodeName(std::uint8_t opcode) {
 
 std::string_view CompressionName(Compression c) {
   switch (c) {
-    case Compression::kZstd: return "zstd";
-    case Compression::kLz4: return "lz4";
-    case Compression::kNone: break;
+    case Compression::kZstd:
+      return "zstd";
+    case Compression::kLz4:
+      return "lz4";
+    case Compression::kNone:
+      break;
   }
   return "";
 }
@@ -225,9 +227,13 @@ void WriteStatistics(ByteWriter& w, const Statistics& s) { WriteRecord(w, Opcode
 
 void WriteMetadata(ByteWriter& w, const Metadata& m) { WriteRecord(w, Opcode::kMetadata, m); }
 
-void WriteMetadataIndex(ByteWriter& w, const MetadataIndex& m) { WriteRecord(w, Opcode::kMetadataIndex, m); }
+void WriteMetadataIndex(ByteWriter& w, const MetadataIndex& m) {
+  WriteRecord(w, Opcode::kMetadataIndex, m);
+}
 
-void WriteSummaryOffset(ByteWriter& w, const SummaryOffset& s) { WriteRecord(w, Opcode::kSummaryOffset, s); }
+void WriteSummaryOffset(ByteWriter& w, const SummaryOffset& s) {
+  WriteRecord(w, Opcode::kSummaryOffset, s);
+}
 
 void WriteDataEnd(ByteWriter& w, std::uint32_t data_section_crc) {
   RecordScope r(w, Opcode::kDataEnd);
@@ -239,8 +245,9 @@ RecordView NextRecord(ByteView region, std::uint64_t base, std::size_t* pos) {
   RecordView r;
   r.offset = base + *pos;
   if (left < kRecordPrefix) {
-    throw McapError(r.offset, "", "truncated record: " + std::to_string(left) +
-                                      " bytes left, a record needs at least 9");
+    throw McapError(
+        r.offset, "",
+        "truncated record: " + std::to_string(left) + " bytes left, a record needs at least 9");
   }
   r.opcode = region.data[*pos];
   const std::uint64_t length = LoadLe(region.data + *pos + 1, 8);

@@ -27,7 +27,7 @@ struct ChunkHead {
 
 struct ChunkRecord {
   ChunkHead head;
-  ByteView records;               // still compressed
+  ByteView records;                  // still compressed
   std::uint64_t records_offset = 0;  // file offset of records.data[0]
 };
 
@@ -58,7 +58,9 @@ struct RecordView {
   std::uint64_t offset = 0;  // of the opcode byte, in the file
   ByteView content;
   std::uint64_t size() const { return kRecordPrefix + content.size; }
-  ByteReader Reader() const { return ByteReader(content, offset + kRecordPrefix, OpcodeName(opcode)); }
+  ByteReader Reader() const {
+    return ByteReader(content, offset + kRecordPrefix, OpcodeName(opcode));
+  }
 };
 
 // Splits `region` (whose first byte is at file offset `base`) at *pos into

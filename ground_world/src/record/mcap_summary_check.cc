@@ -39,8 +39,9 @@ void CheckCopy(const std::map<std::uint16_t, Record>& data, const Record& copy,
                std::uint64_t offset, const char* name) {
   const auto it = data.find(copy.id);
   if (it == data.end() || !(it->second == copy)) {
-    Fail(offset, name, std::string(name) + " " + std::to_string(copy.id) +
-                           " in the summary differs from the data section's");
+    Fail(offset, name,
+         std::string(name) + " " + std::to_string(copy.id) +
+             " in the summary differs from the data section's");
   }
 }
 
@@ -65,9 +66,14 @@ SummaryContents ReadSummary(const ScanState& s, std::uint64_t begin, std::uint64
         c.channels.emplace(channel.id, std::move(channel));
         break;
       }
-      case Opcode::kChunkIndex: c.chunk_indexes.push_back(ParseChunkIndex(r)); break;
-      case Opcode::kMetadataIndex: c.metadata_indexes.push_back(ParseMetadataIndex(r)); break;
-      case Opcode::kAttachmentIndex: break;
+      case Opcode::kChunkIndex:
+        c.chunk_indexes.push_back(ParseChunkIndex(r));
+        break;
+      case Opcode::kMetadataIndex:
+        c.metadata_indexes.push_back(ParseMetadataIndex(r));
+        break;
+      case Opcode::kAttachmentIndex:
+        break;
       case Opcode::kStatistics:
         if (c.has_statistics) Fail(r.offset, "Statistics", "a second Statistics record");
         c.has_statistics = true;
@@ -75,7 +81,8 @@ SummaryContents ReadSummary(const ScanState& s, std::uint64_t begin, std::uint64
         c.statistics_offset = r.offset;
         break;
       default:
-        if (r.opcode < 0x80) Fail(r.offset, OpcodeName(r.opcode), "record not allowed in the summary");
+        if (r.opcode < 0x80)
+          Fail(r.offset, OpcodeName(r.opcode), "record not allowed in the summary");
     }
   }
   return c;
@@ -84,9 +91,9 @@ SummaryContents ReadSummary(const ScanState& s, std::uint64_t begin, std::uint64
 void CheckIndexes(const ScanState& s, const SummaryContents& c, std::uint64_t begin) {
   if (!c.chunk_indexes.empty()) {
     if (c.chunk_indexes.size() != s.chunk_indexes.size()) {
-      Fail(begin, "Chunk Index", "the summary indexes " + std::to_string(c.chunk_indexes.size()) +
-                                     " chunks, the data section has " +
-                                     std::to_string(s.chunk_indexes.size()));
+      Fail(begin, "Chunk Index",
+           "the summary indexes " + std::to_string(c.chunk_indexes.size()) +
+               " chunks, the data section has " + std::to_string(s.chunk_indexes.size()));
     }
     for (std::size_t i = 0; i < c.chunk_indexes.size(); ++i) {
       if (!(c.chunk_indexes[i] == s.chunk_indexes[i])) {
@@ -95,8 +102,9 @@ void CheckIndexes(const ScanState& s, const SummaryContents& c, std::uint64_t be
       }
       for (const auto& [channel, offset] : c.chunk_indexes[i].message_index_offsets) {
         if (c.channels.count(channel) == 0) {
-          Fail(begin, "Chunk Index", "channel " + std::to_string(channel) +
-                                         " is indexed but has no Channel record in the summary");
+          Fail(begin, "Chunk Index",
+               "channel " + std::to_string(channel) +
+                   " is indexed but has no Channel record in the summary");
         }
       }
     }
@@ -158,8 +166,8 @@ void CheckSummaryOffsets(const ScanState& s, const SummaryContents& c, std::uint
     const auto it = c.groups.find(o.group_opcode);
     if (it == c.groups.end() || it->second.first != o.group_start ||
         it->second.second != o.group_length || !seen.insert(o.group_opcode).second) {
-      Fail(r.offset, "Summary Offset", "the offset of the " + OpcodeName(o.group_opcode) +
-                                           " group does not match the summary");
+      Fail(r.offset, "Summary Offset",
+           "the offset of the " + OpcodeName(o.group_opcode) + " group does not match the summary");
     }
   }
 }
@@ -181,14 +189,15 @@ void CheckSummary(ScanState* s) {
   const std::uint64_t offsets_at = f.summary_offset_start != 0 ? f.summary_offset_start : footer_at;
   const std::uint64_t summary_at = f.summary_start != 0 ? f.summary_start : offsets_at;
   if (summary_at != s->data_end || offsets_at < summary_at || offsets_at > footer_at) {
-    Fail(footer_at, "Footer", "summary_start " + std::to_string(f.summary_start) +
-                                  " / summary_offset_start " +
-                                  std::to_string(f.summary_offset_start) +
-                                  " do not lie between Data End and the Footer");
+    Fail(footer_at, "Footer",
+         "summary_start " + std::to_string(f.summary_start) + " / summary_offset_start " +
+             std::to_string(f.summary_offset_start) +
+             " do not lie between Data End and the Footer");
   }
   if (f.summary_crc != 0) {
-    const ByteView covered(s->file.data + summary_at,
-                           static_cast<std::size_t>(footer_at + kFooterRecordSize - 4 - summary_at));
+    const ByteView covered(
+        s->file.data + summary_at,
+        static_cast<std::size_t>(footer_at + kFooterRecordSize - 4 - summary_at));
     if (ComputeCrc32(covered) != f.summary_crc) {
       Fail(footer_at, "Footer", "summary_crc does not match the summary section");
     }

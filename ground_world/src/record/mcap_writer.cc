@@ -13,8 +13,8 @@ namespace hexswarm::mcap {
 McapWriter::McapWriter(std::unique_ptr<ByteSink> sink, McapWriterOptions options)
     : sink_(std::move(sink)),
       options_(std::move(options)),
-      compressor_(std::make_unique<ChunkCompressor>(options_.compression,
-                                                    options_.compression_level)) {
+      compressor_(
+          std::make_unique<ChunkCompressor>(options_.compression, options_.compression_level)) {
   ByteWriter w(&out_);
   w.Raw(ByteView(kMagic, sizeof kMagic));
   WriteHeader(w, Header{options_.profile, options_.library});
@@ -75,8 +75,8 @@ std::uint16_t McapWriter::AddChannel(std::uint16_t schema_id, const std::string&
   return channels_.back().id;
 }
 
-void McapWriter::Write(std::uint16_t channel_id, std::uint64_t log_time,
-                       std::uint64_t publish_time, ByteView data) {
+void McapWriter::Write(std::uint16_t channel_id, std::uint64_t log_time, std::uint64_t publish_time,
+                       ByteView data) {
   CheckOpen();
   if (channel_id == 0 || channel_id > channels_.size()) {
     throw McapError(file_offset_, "Message", "unknown channel id " + std::to_string(channel_id));
@@ -190,16 +190,23 @@ void McapWriter::WriteSummaryGroups(std::vector<SummaryOffset>* offsets) {
     const std::size_t start = out_.size();
     write_all();
     if (out_.size() > start) {
-      offsets->push_back(SummaryOffset{static_cast<std::uint8_t>(op), file_offset_ + start,
-                                       out_.size() - start});
+      offsets->push_back(
+          SummaryOffset{static_cast<std::uint8_t>(op), file_offset_ + start, out_.size() - start});
     }
   };
-  group(Opcode::kSchema, [&] { for (const auto& s : schemas_) WriteSchema(w, s); });
-  group(Opcode::kChannel, [&] { for (const auto& c : channels_) WriteChannel(w, c); });
+  group(Opcode::kSchema, [&] {
+    for (const auto& s : schemas_) WriteSchema(w, s);
+  });
+  group(Opcode::kChannel, [&] {
+    for (const auto& c : channels_) WriteChannel(w, c);
+  });
   group(Opcode::kStatistics, [&] { WriteStatistics(w, stats_); });
-  group(Opcode::kChunkIndex, [&] { for (const auto& c : chunk_indexes_) WriteChunkIndex(w, c); });
-  group(Opcode::kMetadataIndex,
-        [&] { for (const auto& m : metadata_indexes_) WriteMetadataIndex(w, m); });
+  group(Opcode::kChunkIndex, [&] {
+    for (const auto& c : chunk_indexes_) WriteChunkIndex(w, c);
+  });
+  group(Opcode::kMetadataIndex, [&] {
+    for (const auto& m : metadata_indexes_) WriteMetadataIndex(w, m);
+  });
 }
 
 void McapWriter::WriteSummary() {

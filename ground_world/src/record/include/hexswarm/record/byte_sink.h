@@ -41,7 +41,9 @@ class FileSink : public ByteSink {
 class MemorySink : public ByteSink {
  public:
   explicit MemorySink(std::vector<std::uint8_t>* out) : out_(out) {}
-  void Write(ByteView bytes) override { out_->insert(out_->end(), bytes.data, bytes.data + bytes.size); }
+  void Write(ByteView bytes) override {
+    out_->insert(out_->end(), bytes.data, bytes.data + bytes.size);
+  }
   void Flush() override {}
 
  private:

@@ -63,12 +63,18 @@ std::vector<std::uint8_t> Encode(const T& m) {
 // adapters do; structure is checked (bounds, lengths, booleans 0 or 1).
 template <typename T>
 T Decode(const std::uint8_t* data, std::size_t size);
-template <> MapDelta Decode<MapDelta>(const std::uint8_t* data, std::size_t size);
-template <> Intent Decode<Intent>(const std::uint8_t* data, std::size_t size);
-template <> Tick Decode<Tick>(const std::uint8_t* data, std::size_t size);
-template <> Observation Decode<Observation>(const std::uint8_t* data, std::size_t size);
-template <> MoveReport Decode<MoveReport>(const std::uint8_t* data, std::size_t size);
-template <> Heartbeat Decode<Heartbeat>(const std::uint8_t* data, std::size_t size);
+template <>
+MapDelta Decode<MapDelta>(const std::uint8_t* data, std::size_t size);
+template <>
+Intent Decode<Intent>(const std::uint8_t* data, std::size_t size);
+template <>
+Tick Decode<Tick>(const std::uint8_t* data, std::size_t size);
+template <>
+Observation Decode<Observation>(const std::uint8_t* data, std::size_t size);
+template <>
+MoveReport Decode<MoveReport>(const std::uint8_t* data, std::size_t size);
+template <>
+Heartbeat Decode<Heartbeat>(const std::uint8_t* data, std::size_t size);
 
 template <typename T>
 T Decode(const std::vector<std::uint8_t>& bytes) {
@@ -76,13 +82,32 @@ T Decode(const std::vector<std::uint8_t>& bytes) {
 }
 
 // The IDL type name of each message, e.g. "hexswarm::msg::MapDelta".
-template <typename T> const char* TypeName();
-template <> inline const char* TypeName<MapDelta>() { return "hexswarm::msg::MapDelta"; }
-template <> inline const char* TypeName<Intent>() { return "hexswarm::msg::Intent"; }
-template <> inline const char* TypeName<Tick>() { return "hexswarm::msg::Tick"; }
-template <> inline const char* TypeName<Observation>() { return "hexswarm::msg::Observation"; }
-template <> inline const char* TypeName<MoveReport>() { return "hexswarm::msg::Move"; }
-template <> inline const char* TypeName<Heartbeat>() { return "hexswarm::msg::Heartbeat"; }
+template <typename T>
+const char* TypeName();
+template <>
+inline const char* TypeName<MapDelta>() {
+  return "hexswarm::msg::MapDelta";
+}
+template <>
+inline const char* TypeName<Intent>() {
+  return "hexswarm::msg::Intent";
+}
+template <>
+inline const char* TypeName<Tick>() {
+  return "hexswarm::msg::Tick";
+}
+template <>
+inline const char* TypeName<Observation>() {
+  return "hexswarm::msg::Observation";
+}
+template <>
+inline const char* TypeName<MoveReport>() {
+  return "hexswarm::msg::Move";
+}
+template <>
+inline const char* TypeName<Heartbeat>() {
+  return "hexswarm::msg::Heartbeat";
+}
 
 // The text of idl/hexswarm.idl, compiled in: the `omgidl` schema data.
 std::string_view IdlText();

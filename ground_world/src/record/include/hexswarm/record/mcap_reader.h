@@ -36,7 +36,7 @@ struct McapReadOptions {
 };
 
 struct ReadReport {
-  bool complete = false;         // Data End, summary and footer present and valid
+  bool complete = false;          // Data End, summary and footer present and valid
   std::uint64_t valid_bytes = 0;  // the prefix of the file that was read whole
   std::uint64_t chunks = 0;
   std::uint64_t messages = 0;

@@ -133,9 +133,8 @@ struct ChunkIndex {
            a.message_end_time == b.message_end_time &&
            a.chunk_start_offset == b.chunk_start_offset && a.chunk_length == b.chunk_length &&
            a.message_index_offsets == b.message_index_offsets &&
-           a.message_index_length == b.message_index_length &&
-           a.compression == b.compression && a.compressed_size == b.compressed_size &&
-           a.uncompressed_size == b.uncompressed_size;
+           a.message_index_length == b.message_index_length && a.compression == b.compression &&
+           a.compressed_size == b.compressed_size && a.uncompressed_size == b.uncompressed_size;
   }
 };
 

@@ -31,9 +31,9 @@ namespace hexswarm::mcap {
 
 struct McapWriterOptions {
   Compression compression = Compression::kZstd;
-  int compression_level = 0;          // zstd level; 0: zstd's default (3)
+  int compression_level = 0;           // zstd level; 0: zstd's default (3)
   std::uint64_t chunk_size = 1 << 20;  // uncompressed bytes at which a chunk closes
-  std::string profile;                // "" (no well-known profile)
+  std::string profile;                 // "" (no well-known profile)
   std::string library = "hexswarm";
 };
 
