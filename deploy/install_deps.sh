@@ -11,7 +11,7 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev \
   libcli11-dev nlohmann-json3-dev libfmt-dev libzstd-dev liblz4-dev \
   libfastrtps-dev libfastcdr-dev fastddsgen cyclonedds-dev cyclonedds-tools \
-  python3 python3-matplotlib python3-numpy python3-scipy \
+  python3 python3-matplotlib python3-numpy python3-scipy libcairo2-dev fonts-dejavu-core \
   libxml2-utils iproute2 procps clang libclang-rt-14-dev \
   nftables iptables podman runc netavark aardvark-dns util-linux podman-compose
 # Node.js and npm run the MCAP cross-check with Foxglove's own reader

@@ -51,10 +51,11 @@ std::vector<std::string> Fields(const std::string& line) {
   return f;
 }
 
-bool HaveMatplotlib() {
-  const char* env = std::getenv("HEXSWARM_PYTHON");
-  const std::string python = env && *env ? env : (fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3");
-  return std::system((python + " -c 'import matplotlib, numpy, scipy' >/dev/null 2>&1").c_str()) == 0;
+// "" when `ground_world doctor` finds everything the plots need; else its
+// lines for what is missing (the skip message).
+std::string PlotsMissing() {
+  const Result r = Gw("doctor --only plot");
+  return r.code == 0 ? "" : r.out;
 }
 
 class SweepTest : public ::testing::Test {
@@ -173,7 +174,7 @@ TEST_F(SweepTest, RefusesToOverwriteAndBadShards) {
 
 TEST_F(SweepTest, EveryFigureIsWritten) {
   ASSERT_EQ(full_.code, 0) << full_.out;
-  if (!HaveMatplotlib()) GTEST_SKIP() << "python3 with matplotlib, numpy and scipy is absent";
+  if (const std::string missing = PlotsMissing(); !missing.empty()) GTEST_SKIP() << missing;
   const Result r = Gw("plot --sweep " + Dir("full"));
   ASSERT_EQ(r.code, 0) << r.out;
   const fs::path figs = fs::path(Dir("full")) / "figures";
@@ -191,21 +192,34 @@ TEST_F(SweepTest, EveryFigureIsWritten) {
 }
 
 TEST_F(SweepTest, MapPicturesForSquareAndHex) {
-  if (!HaveMatplotlib()) GTEST_SKIP() << "python3 with matplotlib is absent";
   for (const char* alg : {"qrnn-src", "whrnn-src"}) {
     const std::string base = Dir(std::string("map_") + alg);
     const Result r = Gw(std::string("run --algorithm ") + alg +
                         " --width 12 --height 10 --drones 3 --max-steps 30 --render " + base +
                         ".png --render " + base + ".svg");
     ASSERT_EQ(r.code, 0) << r.out;
-    for (const char* ext : {".png", ".svg", ".map.json"}) {
+    for (const char* ext : {".png", ".svg"}) {
       ASSERT_TRUE(fs::exists(base + ext)) << base << ext;
       EXPECT_GT(fs::file_size(base + ext), 1000u) << base << ext;
+      EXPECT_NE(r.out.find("map written to " + base + ext + " ("), std::string::npos) << r.out;
     }
-    EXPECT_NE(Read(base + ".map.json").find(std::string("\"grid\":\"") +
-                                            (std::string(alg) == "qrnn-src" ? "square" : "hex")),
-              std::string::npos);
+    EXPECT_FALSE(fs::exists(base + ".map.json")) << "no data file beside the picture";
+    EXPECT_EQ(Read(base + ".png").substr(1, 3), "PNG");
+    EXPECT_NE(Read(base + ".svg").find("<svg"), std::string::npos);
   }
+}
+
+TEST_F(SweepTest, AMapPictureOfAnotherKindIsRefusedBeforeTheRun) {
+  const std::string base = Dir("map_refused");
+  const Result r = Gw("run --width 12 --height 10 --drones 3 --render " + base + ".png --render " +
+                      base + ".jpg");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("invalid value for 'render': '" + base + ".jpg' (allowed: a .png or .svg file)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("full coverage"), std::string::npos) << "refused before the run";
+  EXPECT_FALSE(fs::exists(base + ".png"));
+  EXPECT_FALSE(fs::exists(base + ".jpg"));
 }
 
 }  // namespace

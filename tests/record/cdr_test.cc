@@ -83,6 +83,12 @@ TEST(Cdr, BoundsAreEnforcedBothWays) {
   b[16] = 0x00;
   b[17] = 0x04;  // 1024: within the bound, but 1 element present
   EXPECT_THROW(Decode<Tick>(b), CdrError);
+  try {
+    Decode<Tick>(b);
+  } catch (const CdrError& e) {
+    EXPECT_EQ(e.exit_code(), ExitCode::kBadInput);
+    EXPECT_EQ(e.offset(), 16u);
+  }
 }
 
 TEST(Cdr, RefusesForeignEncapsulationsBadBooleansAndTrailingBytes) {

@@ -54,6 +54,7 @@ TEST(McapReaderErrors, RefusesAForeignFile) {
   const Bytes png{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13};
   const McapError e = OpenError(png);
   EXPECT_EQ(e.offset(), 0u);
+  EXPECT_EQ(e.exit_code(), ExitCode::kBadInput);
   EXPECT_TRUE(Contains(e, "not an MCAP file")) << e.what();
   EXPECT_TRUE(Contains(OpenError(Bytes{}), "not an MCAP file"));
   Bytes v1 = WriteSample(Compression::kZstd, 3);

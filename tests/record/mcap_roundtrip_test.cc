@@ -133,7 +133,12 @@ TEST(McapWriter, WritesAFileThatReadsBack) {
   EXPECT_EQ(r.statistics().message_count, 1u);
   std::remove(path.c_str());
   EXPECT_THROW(McapReader::OpenFile(path), McapError);
-  EXPECT_THROW(FileSink("/nonexistent-dir/x.mcap"), McapError);
+  try {
+    FileSink sink("/nonexistent-dir/x.mcap");
+    ADD_FAILURE() << "created a file in a missing folder";
+  } catch (const McapError& e) {
+    EXPECT_EQ(e.exit_code(), ExitCode::kFailure);
+  }
 }
 
 TEST(StepClock, MapsStepsToNanoseconds) {

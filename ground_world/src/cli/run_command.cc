@@ -6,9 +6,10 @@
 #include <vector>
 
 #include "hexswarm/world/metrics_report.h"
-#include "hexswarm/world/simulation.h"
-#include "scenario_flags.h"
-#include "sweep/map_render.h"
+#include "hexswarm/core/errors.h"
+#include "hexswarm/sim/simulation.h"
+#include "hexswarm/scenario/scenario_flags.h"
+#include "hexswarm/sweep/map_render.h"
 
 namespace hexswarm::cli {
 namespace {
@@ -19,13 +20,24 @@ struct RunOptions {
   std::vector<std::string> render;  // map pictures, .png or .svg
 };
 
-int Run(const RunOptions& options) {
+// The steps of each drone's path drawn in a map picture.
+constexpr std::size_t kPathSteps = 30;
+
+int Run(const RunOptions& options, const StopToken& stop) {
   const Scenario scenario = LoadFromFlags(options.scenario);
+  sweep::CheckRenderOutputs(options.render);
   Simulation sim(scenario);  // validates the world before anything runs
-  const RunMetrics metrics = sim.Run();
+  sweep::PathHistory paths(options.render.empty() ? 0 : kPathSteps);
+  while (sim.StepOnce()) {
+    if (stop.stopped()) throw InterruptedError("interrupted", stop.signal());
+    if (!options.render.empty()) paths.Add(sim.world_run().positions());
+  }
+  const RunMetrics metrics = sim.Metrics();
   std::cout << (options.json ? MetricsToJson(metrics) + "\n" : MetricsSummary(metrics));
-  sweep::RenderMap(sim, metrics, options.render);
-  return 0;
+  for (const std::string& written : sweep::RenderMap(sim, metrics, paths, options.render)) {
+    std::cerr << "ground_world: map written to " << written << "\n";
+  }
+  return ExitCode::kOk;
 }
 
 }  // namespace
@@ -37,9 +49,9 @@ Command MakeRunCommand(CLI::App* parent) {
   AddScenarioFlags(cmd, &options->scenario);
   cmd->add_flag("--json", options->json, "print the metrics as JSON");
   cmd->add_option("--render", options->render,
-                  "draw the map of the run (obstacles, visit counts) to FILE.png or "
-                  "FILE.svg; may be repeated");
-  return {cmd, [options] { return Run(*options); }};
+                  "draw the map at the end of the run (obstacles, visit counts, subareas, "
+                  "drones and their last 30 steps) to FILE.png or FILE.svg; may be repeated");
+  return {cmd, [options](const StopToken& stop) { return Run(*options, stop); }};
 }
 
 }  // namespace hexswarm::cli

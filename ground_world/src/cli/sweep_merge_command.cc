@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "hexswarm/core/errors.h"
-#include "sweep/python_plots.h"
-#include "sweep/sweep_plan.h"
-#include "sweep/sweep_store.h"
+#include "hexswarm/sweep/python_plots.h"
+#include "hexswarm/sweep/sweep_plan.h"
+#include "hexswarm/sweep/sweep_store.h"
 
 namespace hexswarm::cli {
 namespace {
@@ -70,7 +70,7 @@ int Merge(const MergeOptions& o) {
     sweep::DrawSweepFigures(o.out);
     std::cout << "figures in " << o.out << "/figures, claims in " << o.out << "/claims.md\n";
   }
-  return 0;
+  return ExitCode::kOk;
 }
 
 }  // namespace
@@ -82,7 +82,7 @@ Command MakeSweepMergeCommand(CLI::App* parent) {
   cmd->add_option("--out", o->out, "output directory")->required();
   cmd->add_option("shards", o->shards, "the shards' --out directories")->required();
   cmd->add_flag("--no-plots", o->no_plots, "do not draw the figures");
-  return {cmd, [o] { return Merge(*o); }};
+  return {cmd, [o](const StopToken&) { return Merge(*o); }};
 }
 
 }  // namespace hexswarm::cli

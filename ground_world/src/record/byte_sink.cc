@@ -12,7 +12,7 @@ namespace hexswarm::mcap {
 namespace {
 
 [[noreturn]] void FailIo(const std::string& what, const std::string& path) {
-  throw McapError(0, "", what + " '" + path + "': " + std::strerror(errno));
+  throw McapError(0, "", what + " '" + path + "': " + std::strerror(errno), ExitCode::kFailure);
 }
 
 }  // namespace

@@ -37,8 +37,10 @@ class CdrWriter {
   void Sequence(const std::vector<T>& v, std::size_t bound, std::size_t /*element_size*/,
                 const char* what, F&& element) {
     if (v.size() > bound) {
-      throw CdrError(0, std::string(what) + " of " + std::to_string(v.size()) +
-                            " elements exceeds the IDL bound " + std::to_string(bound));
+      throw CdrError(0,
+                     std::string(what) + " of " + std::to_string(v.size()) +
+                         " elements exceeds the IDL bound " + std::to_string(bound),
+                     ExitCode::kFailure);
     }
     U32(static_cast<std::uint32_t>(v.size()));
     for (const T& e : v) element(e);

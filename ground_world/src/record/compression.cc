@@ -107,7 +107,8 @@ ChunkCompressor::ChunkCompressor(Compression compression, int level)
     : compression_(compression), level_(level), contexts_(std::make_unique<Contexts>()) {
   if (compression_ == Compression::kZstd) {
     contexts_->zstd = ZSTD_createCCtx();
-    if (contexts_->zstd == nullptr) throw McapError(0, "", "zstd: cannot create a context");
+    if (contexts_->zstd == nullptr)
+      throw McapError(0, "", "zstd: cannot create a context", ExitCode::kFailure);
   }
 }
 
@@ -122,7 +123,9 @@ void ChunkCompressor::Compress(ByteView in, std::vector<std::uint8_t>* out) {
       out->resize(ZSTD_compressBound(in.size));
       const std::size_t n = ZSTD_compressCCtx(contexts_->zstd, out->data(), out->size(), in.data,
                                               in.size, level_ == 0 ? ZSTD_CLEVEL_DEFAULT : level_);
-      if (ZSTD_isError(n)) throw McapError(0, kChunk, std::string("zstd: ") + ZSTD_getErrorName(n));
+      if (ZSTD_isError(n))
+        throw McapError(0, kChunk, std::string("zstd: ") + ZSTD_getErrorName(n),
+                        ExitCode::kFailure);
       out->resize(n);
       return;
     }
@@ -131,7 +134,8 @@ void ChunkCompressor::Compress(ByteView in, std::vector<std::uint8_t>* out) {
       prefs.frameInfo.contentSize = in.size;
       out->resize(LZ4F_compressFrameBound(in.size, &prefs));
       const std::size_t n = LZ4F_compressFrame(out->data(), out->size(), in.data, in.size, &prefs);
-      if (LZ4F_isError(n)) throw McapError(0, kChunk, std::string("lz4: ") + LZ4F_getErrorName(n));
+      if (LZ4F_isError(n))
+        throw McapError(0, kChunk, std::string("lz4: ") + LZ4F_getErrorName(n), ExitCode::kFailure);
       out->resize(n);
       return;
     }

@@ -31,8 +31,10 @@ McapWriter::~McapWriter() {
 }
 
 void McapWriter::CheckOpen() const {
-  if (failed_) throw McapError(file_offset_, "", "the writer failed before; it takes no more");
-  if (closed_) throw McapError(file_offset_, "", "the writer is closed");
+  if (failed_)
+    throw McapError(file_offset_, "", "the writer failed before; it takes no more",
+                    ExitCode::kFailure);
+  if (closed_) throw McapError(file_offset_, "", "the writer is closed", ExitCode::kFailure);
 }
 
 void McapWriter::Emit() {
@@ -50,7 +52,8 @@ void McapWriter::Emit() {
 std::uint16_t McapWriter::AddSchema(const std::string& name, const std::string& encoding,
                                     ByteView data) {
   CheckOpen();
-  if (schemas_.size() >= 0xFFFF) throw McapError(file_offset_, "Schema", "too many schemas");
+  if (schemas_.size() >= 0xFFFF)
+    throw McapError(file_offset_, "Schema", "too many schemas", ExitCode::kFailure);
   Schema s{static_cast<std::uint16_t>(schemas_.size() + 1), name, encoding, data.ToVector()};
   ByteWriter w(&chunk_);
   WriteSchema(w, s);
@@ -63,9 +66,11 @@ std::uint16_t McapWriter::AddChannel(std::uint16_t schema_id, const std::string&
                                      const KeyValues& metadata) {
   CheckOpen();
   if (schema_id > schemas_.size()) {
-    throw McapError(file_offset_, "Channel", "unknown schema id " + std::to_string(schema_id));
+    throw McapError(file_offset_, "Channel", "unknown schema id " + std::to_string(schema_id),
+                    ExitCode::kFailure);
   }
-  if (channels_.size() >= 0xFFFF) throw McapError(file_offset_, "Channel", "too many channels");
+  if (channels_.size() >= 0xFFFF)
+    throw McapError(file_offset_, "Channel", "too many channels", ExitCode::kFailure);
   Channel c{static_cast<std::uint16_t>(channels_.size() + 1), schema_id, topic, message_encoding,
             metadata};
   ByteWriter w(&chunk_);
@@ -79,7 +84,8 @@ void McapWriter::Write(std::uint16_t channel_id, std::uint64_t log_time, std::ui
                        ByteView data) {
   CheckOpen();
   if (channel_id == 0 || channel_id > channels_.size()) {
-    throw McapError(file_offset_, "Message", "unknown channel id " + std::to_string(channel_id));
+    throw McapError(file_offset_, "Message", "unknown channel id " + std::to_string(channel_id),
+                    ExitCode::kFailure);
   }
   MessageView m;
   m.channel_id = channel_id;
@@ -94,7 +100,7 @@ void McapWriter::Write(const MessageView& message) {
   CheckOpen();
   if (message.channel_id == 0 || message.channel_id > channels_.size()) {
     throw McapError(file_offset_, "Message",
-                    "unknown channel id " + std::to_string(message.channel_id));
+                    "unknown channel id " + std::to_string(message.channel_id), ExitCode::kFailure);
   }
   channel_state_[message.channel_id - 1].next_sequence = message.sequence + 1;
   AppendToChunk(message);

@@ -30,12 +30,12 @@ inline constexpr std::size_t kMaxDrones = 1024;
 inline constexpr char kMessageEncoding[] = "cdr";
 inline constexpr char kSchemaEncoding[] = "omgidl";
 
-// A message that cannot be encoded (over an IDL bound) or bytes that do not
-// decode: says what and at which byte.
+// Bytes that do not decode (bad input, exit code 2) or a message that cannot
+// be encoded (over an IDL bound, exit code 1): says what and at which byte.
 class CdrError : public Error {
  public:
-  CdrError(std::size_t offset, const std::string& what)
-      : Error("CDR: " + what + " at byte " + std::to_string(offset)), offset_(offset) {}
+  CdrError(std::size_t offset, const std::string& what, int exit_code = ExitCode::kBadInput)
+      : Error("CDR: " + what + " at byte " + std::to_string(offset), exit_code), offset_(offset) {}
   std::size_t offset() const { return offset_; }
 
  private:

@@ -1,6 +1,7 @@
 // The one error an MCAP file raises: what was wrong and where. Every refusal
-// of the reader (a truncated, corrupt or foreign file) and every failure of
-// the writer (a full disk, a compression error) is a McapError.
+// of the reader (a truncated, corrupt or foreign file: bad input, exit code 2)
+// and every failure of the writer (a full disk, a compression error, an
+// unknown id: exit code 1) is a McapError.
 #ifndef HEXSWARM_RECORD_MCAP_ERROR_H_
 #define HEXSWARM_RECORD_MCAP_ERROR_H_
 
@@ -15,8 +16,9 @@ class McapError : public Error {
  public:
   // `offset`: the byte offset in the file of what was wrong; `record`: the
   // name of the record being read ("" when none, e.g. the leading magic).
-  McapError(std::uint64_t offset, std::string record, const std::string& what)
-      : Error(Describe(offset, record, what)),
+  McapError(std::uint64_t offset, std::string record, const std::string& what,
+            int exit_code = ExitCode::kBadInput)
+      : Error(Describe(offset, record, what), exit_code),
         offset_(offset),
         record_(std::move(record)),
         detail_(what) {}
