@@ -56,9 +56,9 @@ add_library(hexswarm_cdr
   cdr_messages.cc
 )
 add_library(hexswarm::cdr ALIAS hexswarm_cdr)
-target_include_directories(hexswarm_cdr PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
+target_include_directories(hexswarm_cdr
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(hexswarm_cdr
   PUBLIC hexswarm::core
   PRIVATE hexswarm::warnings)
