@@ -143,6 +143,7 @@ TEST(McapReaderErrors, RecoveryReadsEveryCompleteChunk) {
     EXPECT_FALSE(r.report().complete);
     EXPECT_EQ(r.report().valid_bytes, end);
     EXPECT_FALSE(r.report().stopped.empty());
+    EXPECT_EQ(r.report().stopped.find("recovery mode"), std::string::npos) << r.report().stopped;
     std::uint64_t chunks = 0;
     std::uint64_t messages = 0;
     for (const ChunkIndex& k : whole.chunk_indexes()) {

@@ -23,7 +23,8 @@ void CheckLeadingMagic(ByteView file) {
   }
 }
 
-void CheckTrailingMagic(ByteView file) {
+// `hint`: name recovery mode in the error (not when recovering already).
+void CheckTrailingMagic(ByteView file, bool hint) {
   const std::size_t min = 2 * sizeof kMagic + kRecordPrefix + kFooterRecordSize;
   if (file.size < min) {
     throw McapError(file.size, "",
@@ -32,8 +33,8 @@ void CheckTrailingMagic(ByteView file) {
   }
   if (std::memcmp(file.data + file.size - sizeof kMagic, kMagic, sizeof kMagic) != 0) {
     throw McapError(file.size - sizeof kMagic, "",
-                    "no closing magic: the file is truncated or not finished (recovery mode "
-                    "reads it up to its last complete chunk)");
+                    std::string("no closing magic: the file is truncated or not finished") +
+                        (hint ? " (recovery mode reads it up to its last complete chunk)" : ""));
   }
 }
 
@@ -54,7 +55,7 @@ void Recover(ScanState* s) {
     return;
   }
   try {
-    CheckTrailingMagic(s->file);
+    CheckTrailingMagic(s->file, false);
     CheckSummary(s);
     s->report.complete = true;
     s->report.valid_bytes = s->file.size;
@@ -94,7 +95,7 @@ McapReader McapReader::Open(ByteView bytes, McapReadOptions options) {
   if (options.mode == ReadMode::kRecover) {
     Recover(s);
   } else {
-    CheckTrailingMagic(bytes);
+    CheckTrailingMagic(bytes, true);
     ScanDataSection(s);
     CheckSummary(s);
     s->report.complete = true;
