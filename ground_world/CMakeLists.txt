@@ -6,6 +6,7 @@
 #   src/sweep      the paper's evaluation: grid search, held-out runs, figures
 #   src/drill      network-failure drills on separate hosts, and their probe
 #   src/doctor     what each feature needs, checked on this host
+#   src/record     MCAP recording, the CDR of the wire messages, Foxglove messages
 #   src/cli        the ground_world commands
 # Public headers are in include/hexswarm/<layer>/; a folder's other headers
 # are its own.
@@ -19,6 +20,7 @@ add_subdirectory(src/render)
 add_subdirectory(src/sweep)
 add_subdirectory(src/drill)
 add_subdirectory(src/doctor)
+add_subdirectory(src/record)
 
 add_executable(ground_world
   src/cli/main.cc
