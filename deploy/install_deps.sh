@@ -21,3 +21,8 @@ $SUDO apt-get install -y -qq --no-install-recommends \
 if ! command -v npm >/dev/null 2>&1; then
   $SUDO apt-get install -y -qq --no-install-recommends nodejs npm
 fi
+# The tests' node packages, exactly as their lock files say.
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+for dir in tests/record; do
+  npm ci --prefix "$REPO/$dir" --no-audit --no-fund --loglevel=error
+done

@@ -34,6 +34,9 @@ add_executable(ground_world
   src/cli/drill_command.cc
   src/cli/doctor_command.cc
 )
+# doctor checks the source tree's test packages too.
+set_property(SOURCE src/cli/doctor_command.cc APPEND PROPERTY COMPILE_DEFINITIONS
+  HEXSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(ground_world PRIVATE
   hexswarm::sim hexswarm::scenario_flags hexswarm::app hexswarm::dds_world
   hexswarm::transport_dds hexswarm::sweep hexswarm::drill hexswarm::doctor CLI11::CLI11 hexswarm::warnings)

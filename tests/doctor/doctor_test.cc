@@ -54,6 +54,7 @@ Inputs SomeInputs() {
   in.python = "python3";
   in.plots_dir = "/plots";
   in.tmp_dir = "/tmp";
+  in.node_test_dirs = {"/src/tests/record"};
   return in;
 }
 
@@ -152,6 +153,15 @@ TEST(DoctorTest, AVendorNotBuiltIsSaidButNotMissingAndABuiltOneNeedsItsFiles) {
   EXPECT_EQ(MissingCount(checks), 1);
 }
 
+TEST(DoctorTest, TheTestsNodePackagesAreCheckedWithHowToInstallThem) {
+  FakeHost host;
+  host.absent_files = {"/src/tests/record/node_modules"};
+  const auto checks = RunDoctor(SomeInputs(), host, {"tests"});
+  ASSERT_EQ(checks.size(), 3u);  // node, npm, the packages
+  EXPECT_EQ(checks[2].status, Status::kMissing);
+  EXPECT_NE(Line(checks[2]).find("npm ci --prefix /src/tests/record"), std::string::npos);
+}
+
 TEST(DoctorTest, JsonCarriesEveryCheckAndSelectFiltersByNameOrFeature) {
   FakeHost host;
   host.absent_programs = {"podman-compose"};
@@ -170,7 +180,7 @@ TEST(DoctorTest, OnlyTheFeaturesAskedForAreChecked) {
   const Inputs in = SomeInputs();
   EXPECT_EQ(Features(in), (std::vector<std::string>{"simulate", "plot", "dds:fastdds",
                                                     "dds:cyclonedds", "netns drills",
-                                                    "podman drills", "compose"}));
+                                                    "podman drills", "compose", "tests"}));
   const auto checks = RunDoctor(in, host, {"compose", "dds:cyclonedds"});
   ASSERT_EQ(checks.size(), 2u);
   EXPECT_EQ(checks[0].feature, "dds:cyclonedds");

@@ -63,6 +63,12 @@ doctor::Inputs Gather(const DoctorFlags& flags) {
   in.plots_dir = sweep::PlotsDir();
   const char* tmp = std::getenv("TMPDIR");
   in.tmp_dir = tmp != nullptr && *tmp != '\0' ? tmp : "/tmp";
+#ifdef HEXSWARM_SOURCE_DIR
+  // Built from a source tree: its tests' node packages.
+  for (const char* dir : {"tests/record"}) {
+    in.node_test_dirs.push_back(std::string(HEXSWARM_SOURCE_DIR) + "/" + dir);
+  }
+#endif
   return in;
 }
 

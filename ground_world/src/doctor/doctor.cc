@@ -15,6 +15,7 @@ constexpr char kPlot[] = "plot";
 constexpr char kNetns[] = "netns drills";
 constexpr char kPodman[] = "podman drills";
 constexpr char kCompose[] = "compose";
+constexpr char kTests[] = "tests";
 
 // A program a feature runs, and how it tells its version.
 struct Program {
@@ -37,6 +38,8 @@ constexpr Program kPrograms[] = {
     {kPodman, "iptables", "iptables", "--version", "iptables"},
     {kPodman, "nsenter", "nsenter", "--version", "util-linux"},
     {kCompose, "podman-compose", "podman-compose", "--version", "podman-compose"},
+    {kTests, "node", "node", "--version", "nodejs"},
+    {kTests, "npm", "npm", "--version", "npm"},
 };
 
 struct PythonModule {
@@ -192,12 +195,22 @@ void NetnsChecks(HostProbe& probe, std::vector<Check>* out) {
                                 "; delay, jitter, reorder and duplicate faults are refused"));
 }
 
+void NodeModuleChecks(const Inputs& in, HostProbe& probe, std::vector<Check>* out) {
+  for (const std::string& dir : in.node_test_dirs) {
+    const std::string modules = dir + "/node_modules";
+    out->push_back(probe.Exists(modules)
+                       ? Make(kTests, modules, Status::kOk, "installed")
+                       : Make(kTests, modules, Status::kMissing, "not installed", "",
+                              "npm ci --prefix " + dir + " (deploy/install_deps.sh does)"));
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> Features(const Inputs& in) {
   std::vector<std::string> out{kSimulate, kPlot};
   for (const VendorInputs& v : in.vendors) out.push_back("dds:" + v.name);
-  out.insert(out.end(), {kNetns, kPodman, kCompose});
+  out.insert(out.end(), {kNetns, kPodman, kCompose, kTests});
   return out;
 }
 
@@ -218,6 +231,7 @@ std::vector<Check> RunDoctor(const Inputs& in, HostProbe& probe,
       out.push_back(ProgramCheck(p, probe));
     }
   }
+  if (wanted(kTests)) NodeModuleChecks(in, probe, &out);
   return out;
 }
 

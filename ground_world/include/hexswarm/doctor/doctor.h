@@ -29,10 +29,13 @@ struct Inputs {
   std::string python;        // the interpreter the plots use
   std::string plots_dir;     // the plot scripts
   std::string tmp_dir;       // $TMPDIR or /tmp
+  // Test folders whose node packages the tests use (empty outside a source
+  // tree): each needs its node_modules (npm ci).
+  std::vector<std::string> node_test_dirs;
 };
 
 // The features, in order: simulate, plot, dds:<vendor>..., netns drills,
-// podman drills, compose.
+// podman drills, compose, tests.
 std::vector<std::string> Features(const Inputs& inputs);
 
 // The checks of `features` (every feature if empty), in feature order.
