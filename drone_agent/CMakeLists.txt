@@ -46,7 +46,7 @@ target_compile_definitions(hexswarm_agent_node
   PRIVATE HEXSWARM_SOURCE_QOS_DIR="${HEXSWARM_QOS_DIR}")
 target_link_libraries(hexswarm_agent_node
   PUBLIC hexswarm::core hexswarm::qos
-  PRIVATE hexswarm::warnings)
+  PRIVATE hexswarm::vendor_registry hexswarm::warnings)
 
 # One drone as its own process, the vendor chosen at run time.
 add_executable(drone_agent src/agent_main.cc)

@@ -3,7 +3,7 @@
   Cyclone DDS (0.10) transports and discovery for hexswarm, one machine over
   loopback. Endpoint QoS is NOT here (Cyclone's XML has none): it comes from
   hexswarm_qos.yaml. Passed by the adapter to dds_create_domain
-  (DdsEndpointConfig::cyclonedds_config_file), for every domain id.
+  (DdsEndpointConfig::vendor_files, the registry's config_file), for every domain id.
 
   UDP on 127.0.0.1 only; `lo` has no multicast flag, so discovery is unicast
   to the peer 127.0.0.1, probing participant indices 0..MaxAutoParticipantIndex

@@ -2,7 +2,7 @@
 <!--
   Fast DDS (2.9) transports and discovery for hexswarm. Endpoint QoS is NOT
   here: it comes from hexswarm_qos.yaml. Loaded by the adapter with
-  load_XML_profiles_file (DdsEndpointConfig::fastdds_profiles_file).
+  load_XML_profiles_file (DdsEndpointConfig::vendor_files).
 
   hexswarm_participant: one machine over loopback. UDPv4 only (no shared
   memory, so Fast DDS and Cyclone DDS share a transport), bound to 127.0.0.1,

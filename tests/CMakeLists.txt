@@ -1,5 +1,6 @@
 include(GoogleTest)
 add_subdirectory(app)
+add_subdirectory(vendors)  # first: its test vendor joins the loops below
 add_subdirectory(unit)
 add_subdirectory(integration)
 add_subdirectory(transport)

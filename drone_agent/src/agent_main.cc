@@ -125,10 +125,11 @@ int RunAgent(const AgentFlags& flags, const hexswarm::StopToken& stop) {
 
 int main(int argc, char** argv) {
   const hexswarm::StopToken stop;  // before any thread starts
-  CLI::App app{"hexswarm drone_agent: one drone over DDS (Fast DDS or Cyclone DDS)"};
+  CLI::App app{"hexswarm drone_agent: one drone (or a few) over DDS"};
   AgentFlags flags;
   flags.naming.qos_dir = hexswarm::DefaultQosDir();
-  app.add_option("--dds", flags.dds, "fastdds or cyclonedds (default: $HEXSWARM_DDS)");
+  app.add_option("--dds", flags.dds,
+                 hexswarm::DescribeVendorChoices(false) + " (default: $HEXSWARM_DDS)");
   app.add_option("--id", flags.ids, "this drone's id, 0 to drones - 1 (several: one thread each)")
       ->required()
       ->delimiter(',');

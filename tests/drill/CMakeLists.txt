@@ -69,6 +69,20 @@ add_test(NAME drill_netns_mixed_peers_loss30
     $<TARGET_FILE:ground_world> ${_drills}/loss30.yaml netns mixed p 5 peers)
 set_tests_properties(drill_netns_mixed_peers_loss30 PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# Vendors registered apart (tests/vendors): the same drill with --dds <vendor>,
+# nothing of the drills naming it.
+get_property(_vendors GLOBAL PROPERTY HEXSWARM_DDS_VENDORS)
+foreach(_v IN LISTS _vendors)
+  get_property(_dir GLOBAL PROPERTY HEXSWARM_DDS_VENDOR_DIR_${_v})
+  if(_dir)
+    add_test(NAME drill_netns_${_v}_loss30
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_drill_test.sh
+        $<TARGET_FILE:ground_world> ${_drills}/loss30.yaml netns ${_v} v 5)
+    set_tests_properties(drill_netns_${_v}_loss30 PROPERTIES LABELS drill SKIP_RETURN_CODE 77
+      TIMEOUT 300 ENVIRONMENT "HEXSWARM_ADAPTER_DIR=${_dir}")
+  endif()
+endforeach()
+
 add_test(NAME drill_hosts_tool COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hosts_tool_test.sh)
 set_tests_properties(drill_hosts_tool PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 60)
 

@@ -23,13 +23,24 @@ if(HEXSWARM_WITH_FASTDDS AND HEXSWARM_WITH_CYCLONEDDS)
     HEXSWARM_GROUND_WORLD="$<TARGET_FILE:ground_world>"
     HEXSWARM_DRONE_AGENT="$<TARGET_FILE:drone_agent>")
   target_link_libraries(launch_test PRIVATE
-    hexswarm::sim hexswarm::scenario hexswarm_launch_test_support nlohmann_json::nlohmann_json
-    GTest::gtest_main hexswarm::warnings)
+    hexswarm::sim hexswarm::scenario hexswarm::vendor_registry hexswarm_launch_test_support
+    nlohmann_json::nlohmann_json GTest::gtest_main hexswarm::warnings)
   add_dependencies(launch_test ground_world drone_agent)
   foreach(_case fastdds cyclonedds mixed cyclonedds_grouped mixed_grouped)
     add_test(NAME launch_${_case} COMMAND launch_test
       --gtest_filter=Fleets/LaunchEqualsInProcess.SameMetricsAndHash/${_case})
     set_tests_properties(launch_${_case} PROPERTIES LABELS dds TIMEOUT 180)
+  endforeach()
+  # Vendors registered apart (tests/vendors): launch --dds <vendor>.
+  get_property(_vendors GLOBAL PROPERTY HEXSWARM_DDS_VENDORS)
+  foreach(_v IN LISTS _vendors)
+    get_property(_dir GLOBAL PROPERTY HEXSWARM_DDS_VENDOR_DIR_${_v})
+    if(_dir)
+      add_test(NAME launch_vendor_${_v} COMMAND launch_test
+        --gtest_filter=Registry/LaunchEqualsInProcess.SameMetricsAndHash/${_v})
+      set_tests_properties(launch_vendor_${_v} PROPERTIES LABELS dds TIMEOUT 180
+        ENVIRONMENT "HEXSWARM_ADAPTER_DIR=${_dir}")
+    endif()
   endforeach()
   add_test(NAME launch_teardown COMMAND launch_test --gtest_filter=LaunchTeardown.*)
   set_tests_properties(launch_teardown PROPERTIES LABELS dds TIMEOUT 120)

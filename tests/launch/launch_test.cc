@@ -15,14 +15,15 @@
 #include "hexswarm/world/metrics_report.h"
 #include "hexswarm/scenario/scenario_loader.h"
 #include "hexswarm/sim/simulation.h"
+#include "hexswarm/transport/vendor_registry.h"
 #include "launch_support.h"
 
 namespace hexswarm::testing {
 namespace {
 
 struct Case {
-  const char* name;
-  const char* dds;
+  std::string name;
+  std::string dds;
   std::vector<std::string> scenario;  // ground_world run flags
   std::vector<std::string> launch = {};  // launcher-only flags
   int processes = 0;                      // > 0: agent processes expected (--bench)
@@ -94,7 +95,25 @@ INSTANTIATE_TEST_SUITE_P(
               "11"},
              {"--agents-per-process", "2", "--bench"},
              4}),
-    [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
+    [](const ::testing::TestParamInfo<Case>& p) { return p.param.name; });
+
+// Every vendor of the registry (a vendor registered apart, with its directory
+// as HEXSWARM_ADAPTER_DIR, included): launched as the built-in ones are, with
+// nothing of the launcher naming it. One ctest entry per vendor registered
+// apart (tests/launch/CMakeLists.txt).
+std::vector<Case> RegistryCases() {
+  std::vector<Case> cases;
+  for (const std::string& vendor : VendorNames()) {
+    cases.push_back(Case{vendor, vendor,
+                         {"--width", "16", "--height", "16", "--drones", "4", "--radius", "3",
+                          "--seed", "13"}});
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Registry, LaunchEqualsInProcess, ::testing::ValuesIn(RegistryCases()),
+    [](const ::testing::TestParamInfo<Case>& p) { return p.param.name; });
 
 // Ctrl-C in the middle of a run: the launcher stops, tears every agent down
 // and leaves no process behind.

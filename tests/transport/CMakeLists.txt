@@ -5,7 +5,7 @@ target_compile_definitions(hexswarm_transport_test_support
   PUBLIC HEXSWARM_TEST_QOS_DIR="${HEXSWARM_QOS_DIR}")
 target_include_directories(hexswarm_transport_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexswarm_transport_test_support
-  PUBLIC hexswarm::core hexswarm::qos
+  PUBLIC hexswarm::core hexswarm::qos hexswarm::vendor_registry
   PRIVATE hexswarm::warnings)
 
 function(hexswarm_transport_test name label)
@@ -45,25 +45,30 @@ if(HEXSWARM_WITH_CYCLONEDDS)
 endif()
 
 # One conformance binary, registered once per transport so that the in-process
-# run stays a `unit` test and each vendor's run is a `dds` test.
+# run stays a `unit` test and each vendor's run is a `dds` test: every vendor
+# registered (hexswarm_dds_vendor), those built apart with their directory as
+# HEXSWARM_ADAPTER_DIR.
 add_executable(transport_conformance_test transport_conformance_test.cc)
 target_link_libraries(transport_conformance_test PRIVATE
   hexswarm::transport_inprocess hexswarm::transport_dds hexswarm_transport_test_support
   GTest::gtest_main hexswarm::warnings)
-set(_transports inprocess)
-if(HEXSWARM_WITH_FASTDDS)
-  list(APPEND _transports fastdds)
-endif()
-if(HEXSWARM_WITH_CYCLONEDDS)
-  list(APPEND _transports cyclonedds)
-endif()
-foreach(_t IN LISTS _transports)
+add_test(NAME transport_conformance_inprocess
+  COMMAND transport_conformance_test --gtest_filter=*/TransportConformance.*/inprocess)
+set_tests_properties(transport_conformance_inprocess PROPERTIES LABELS unit)
+get_property(_vendors GLOBAL PROPERTY HEXSWARM_DDS_VENDORS)
+foreach(_t IN LISTS _vendors)
   add_test(NAME transport_conformance_${_t}
     COMMAND transport_conformance_test --gtest_filter=*/TransportConformance.*/${_t})
-  if(_t STREQUAL "inprocess")
-    set_tests_properties(transport_conformance_${_t} PROPERTIES LABELS unit)
-  else()
-    set_tests_properties(transport_conformance_${_t} PROPERTIES LABELS dds TIMEOUT 600)
+  set_tests_properties(transport_conformance_${_t} PROPERTIES LABELS dds TIMEOUT 600)
+  get_property(_dir GLOBAL PROPERTY HEXSWARM_DDS_VENDOR_DIR_${_t})
+  if(_dir)
+    set_tests_properties(transport_conformance_${_t} PROPERTIES
+      ENVIRONMENT "HEXSWARM_ADAPTER_DIR=${_dir}")
+    # What a health check iterates (the registry, each module loaded).
+    add_test(NAME transport_factory_registry_${_t} COMMAND transport_factory_test
+      --gtest_filter=TransportFactory.EveryVendorOfTheRegistryHasALoadableModule)
+    set_tests_properties(transport_factory_registry_${_t} PROPERTIES LABELS unit
+      ENVIRONMENT "HEXSWARM_ADAPTER_DIR=${_dir}")
   endif()
 endforeach()
 

@@ -11,7 +11,7 @@ namespace {
 
 TEST(CycloneDdsConfig, RepositoryFileCreatesAParticipant) {
   const auto config = testing::FreshTestConfig();
-  CycloneDdsParticipant p(config.qos.domains.control, config.cyclonedds_config_file);
+  CycloneDdsParticipant p(config.qos.domains.control, VendorFile(config, "cyclonedds"));
   EXPECT_GT(p.get(), 0);
 }
 

@@ -5,6 +5,7 @@
 #include <atomic>
 
 #include "hexswarm/transport/qos_loader.h"
+#include "hexswarm/transport/vendor_registry.h"
 
 namespace hexswarm::testing {
 namespace {
@@ -27,8 +28,7 @@ DdsEndpointConfig FreshTestConfig() {
   const std::string run = "t" + std::to_string(pid) + "_" + std::to_string(n);
   config.qos.partitions.zone_prefix = run + "_zone_";
   config.qos.partitions.global = run;
-  config.fastdds_profiles_file = QosDir() + "/fastdds_profiles.xml";
-  config.cyclonedds_config_file = QosDir() + "/cyclonedds.xml";
+  config.vendor_files = VendorFiles(QosDir());
   return config;
 }
 

@@ -49,6 +49,14 @@ TEST(TransportFactory, EnvironmentVariableNamesTheVendorWhenNoFlagDoes) {
   EXPECT_THROW(ResolveVendor(""), TransportError);
 }
 
+TEST(TransportFactory, EveryVendorOfTheRegistryHasALoadableModule) {
+  for (const VendorInfo& v : Vendors()) {
+    const std::string path = LoadVendorModule(v.name);
+    EXPECT_NE(path.find(v.Module()), std::string::npos) << path;
+  }
+  EXPECT_THROW(LoadVendorModule("opensplice"), TransportError);
+}
+
 TEST(TransportFactory, MissingVendorFileThrows) {
   for (const auto& v : AvailableVendors()) {
     DdsEndpointConfig config;  // no vendor XML named

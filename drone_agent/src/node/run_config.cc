@@ -4,6 +4,7 @@
 
 #include "hexswarm/core/errors.h"
 #include "hexswarm/transport/qos_loader.h"
+#include "hexswarm/transport/vendor_registry.h"
 
 namespace hexswarm {
 namespace {
@@ -50,8 +51,7 @@ DdsEndpointConfig MakeRunConfig(const RunNaming& naming, DroneId drone) {
     config.qos.partitions.global = naming.run_name;
     config.qos.partitions.zone_prefix = naming.run_name + "_zone_";
   }
-  config.fastdds_profiles_file = naming.qos_dir + "/fastdds_profiles.xml";
-  config.cyclonedds_config_file = naming.qos_dir + "/cyclonedds.xml";
+  config.vendor_files = VendorFiles(naming.qos_dir);
   return config;
 }
 

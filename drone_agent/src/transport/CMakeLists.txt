@@ -1,8 +1,6 @@
 # Transports beyond the in-process bus: QoS profiles, the in-process world
-# link, the vendor-free DDS layer, the vendor adapters and the factory.
-
-# Internal headers are included as "transport/<dir>/<file>.h" from here.
-get_filename_component(HEXSWARM_AGENT_SRC_DIR ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
+# link, the vendor-free DDS layer, the vendor registry and factory, and the
+# vendor adapters (cmake/HexswarmDds.cmake).
 
 # The validating loader of qos_profiles/hexswarm_qos.yaml.
 add_library(hexswarm_qos qos_loader.cc)
@@ -28,55 +26,47 @@ target_include_directories(hexswarm_transport_dds_common
 target_link_libraries(hexswarm_transport_dds_common
   PUBLIC hexswarm::core hexswarm::qos
   PRIVATE hexswarm::warnings)
+set_target_properties(hexswarm_qos PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# Where the vendor adapter modules (libhexswarm_<vendor>.so) are built; the
-# factory also looks beside the executable and in ../lib/hexswarm from it.
-set(HEXSWARM_ADAPTER_DIR ${CMAKE_BINARY_DIR}/lib/hexswarm)
-set_target_properties(hexswarm_transport_dds_common hexswarm_qos
-  PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The vendor registry: which vendors there are, their modules and files.
+# Its built-in rows are generated below from the vendors' folders.
+add_library(hexswarm_vendor_registry vendor_registry.cc)
+add_library(hexswarm::vendor_registry ALIAS hexswarm_vendor_registry)
+target_include_directories(hexswarm_vendor_registry
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(hexswarm_vendor_registry
+  PUBLIC hexswarm::core
+  PRIVATE hexswarm::warnings)
 
-# hexswarm_vendor_module(<vendor>): the adapter module libhexswarm_<vendor>.so
-# (hexswarm/transport/vendor_adapter.h) around hexswarm_transport_<vendor>,
-# which the factory loads when the vendor is named: only processes that use
-# the vendor map it.
-function(hexswarm_vendor_module vendor)
-  set_target_properties(hexswarm_transport_${vendor} hexswarm_${vendor}_internal
-    PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  add_library(hexswarm_module_${vendor} MODULE ${vendor}_module.cc)
-  set_target_properties(hexswarm_module_${vendor} PROPERTIES
-    OUTPUT_NAME hexswarm_${vendor}
-    LIBRARY_OUTPUT_DIRECTORY ${HEXSWARM_ADAPTER_DIR})
-  target_include_directories(hexswarm_module_${vendor} PRIVATE ${HEXSWARM_AGENT_SRC_DIR})
-  target_link_libraries(hexswarm_module_${vendor}
-    PRIVATE hexswarm_transport_${vendor} hexswarm::warnings)
-endfunction()
-
-if(HEXSWARM_WITH_FASTDDS)
-  add_subdirectory(fastdds)
-endif()
-if(HEXSWARM_WITH_CYCLONEDDS)
-  add_subdirectory(cyclonedds)
-endif()
-
-# The one generated header with the vendor flags; only the factory reads it.
-configure_file(dds_config.h.in
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/hexswarm/transport/dds_config.h)
-
-# The factory: picks a vendor by name at run time.
+# The factory: loads the named vendor's module at run time; no vendor is
+# linked.
 add_library(hexswarm_transport_dds transport_factory.cc)
 add_library(hexswarm::transport_dds ALIAS hexswarm_transport_dds)
-target_include_directories(hexswarm_transport_dds
-  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${HEXSWARM_AGENT_SRC_DIR})
+target_include_directories(hexswarm_transport_dds PRIVATE ${HEXSWARM_AGENT_SRC_DIR})
 target_compile_definitions(hexswarm_transport_dds
   PRIVATE HEXSWARM_ADAPTER_BUILD_DIR="${HEXSWARM_ADAPTER_DIR}")
 target_link_libraries(hexswarm_transport_dds
-  PUBLIC hexswarm::core hexswarm::qos
+  PUBLIC hexswarm::core hexswarm::qos hexswarm::vendor_registry
   PRIVATE hexswarm::warnings ${CMAKE_DL_LIBS})
-# No vendor is linked: the named one is loaded at run time. Whatever links the
-# factory gets the modules built.
-if(HEXSWARM_WITH_FASTDDS)
-  add_dependencies(hexswarm_transport_dds hexswarm_module_fastdds)
-endif()
-if(HEXSWARM_WITH_CYCLONEDDS)
-  add_dependencies(hexswarm_transport_dds hexswarm_module_cyclonedds)
-endif()
+
+# Each vendor built: its folder (one hexswarm_dds_vendor() call each).
+get_property(_project_vendors GLOBAL PROPERTY HEXSWARM_PROJECT_VENDORS)
+foreach(_vendor IN LISTS _project_vendors)
+  string(TOUPPER ${_vendor} _up)
+  if(HEXSWARM_WITH_${_up})
+    add_subdirectory(${_vendor})
+  endif()
+endforeach()
+
+# The registry's generated rows.
+get_property(_rows GLOBAL PROPERTY HEXSWARM_BUILTIN_VENDOR_ROWS)
+get_property(HEXSWARM_DDS_VENDORS GLOBAL PROPERTY HEXSWARM_DDS_VENDORS)
+string(REPLACE ";" "" HEXSWARM_VENDOR_ROWS "${_rows}")
+list(LENGTH HEXSWARM_DDS_VENDORS HEXSWARM_VENDOR_COUNT)
+set(HEXSWARM_PROJECT_VENDOR_ROWS "")
+foreach(_vendor IN LISTS _project_vendors)
+  string(APPEND HEXSWARM_PROJECT_VENDOR_ROWS "    \"${_vendor}\",\n")
+endforeach()
+list(LENGTH _project_vendors HEXSWARM_PROJECT_VENDOR_COUNT)
+configure_file(vendor_registry_rows.inc.in ${CMAKE_CURRENT_BINARY_DIR}/generated/vendor_registry_rows.inc)
+message(STATUS "hexswarm DDS vendors built: ${HEXSWARM_DDS_VENDORS} (of ${_project_vendors})")

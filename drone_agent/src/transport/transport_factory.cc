@@ -3,33 +3,28 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cstdlib>
 
 #include "hexswarm/core/errors.h"
-#include "hexswarm/transport/dds_config.h"
 #include "hexswarm/transport/vendor_adapter.h"
 
 namespace hexswarm {
 namespace {
 
-constexpr char kFastDds[] = "fastdds";
-constexpr char kCycloneDds[] = "cyclonedds";
+std::string Joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& v : names) out += (out.empty() ? "" : ", ") + v;
+  return out;
+}
 
 std::string Listed() {
-  std::string out;
-  for (const auto& v : AvailableVendors()) out += (out.empty() ? "" : ", ") + v;
+  const std::string out = Joined(AvailableVendors());
   return out.empty() ? "none (built without DDS)" : out;
 }
 
 [[noreturn]] void NotAvailable(const std::string& vendor) {
   throw TransportError("DDS vendor '" + vendor + "' is not available; this build has: " +
-                       Listed() + " (known vendors: fastdds, cyclonedds)");
-}
-
-bool Built(const std::string& vendor) {
-  const std::vector<std::string> built = AvailableVendors();
-  return std::find(built.begin(), built.end(), vendor) != built.end();
+                       Listed() + " (vendors of the project: " + Joined(ProjectVendors()) + ")");
 }
 
 std::string ExecutableDir() {
@@ -47,9 +42,16 @@ std::string ExecutableDir() {
 // counts references) and never unloaded: objects it made may outlive any
 // caller. A vendor that was built but whose module cannot be loaded is an
 // error naming every place tried.
-const VendorAdapter& Adapter(const std::string& vendor) {
-  if (!Built(vendor)) NotAvailable(vendor);
-  const std::string file = "libhexswarm_" + vendor + ".so";
+struct Loaded {
+  const VendorAdapter* adapter;
+  std::string path;
+};
+
+Loaded Load(const std::string& vendor) {
+  const std::vector<VendorInfo> vendors = Vendors();
+  const VendorInfo* info = FindVendor(vendors, vendor);
+  if (info == nullptr) NotAvailable(vendor);
+  const std::string file = info->Module();
   std::vector<std::string> dirs;
   if (const char* env = std::getenv(kAdapterDirEnvVar); env != nullptr && *env != '\0') {
     dirs.emplace_back(env);
@@ -81,24 +83,19 @@ const VendorAdapter& Adapter(const std::string& vendor) {
                std::to_string(kVendorAdapterVersion);
       continue;
     }
-    return *adapter;
+    return {adapter, path};
   }
   throw TransportError("DDS vendor '" + vendor + "' was built but its adapter module could "
                        "not be loaded (set " + kAdapterDirEnvVar + " to its directory):" + tried);
 }
 
+const VendorAdapter& Adapter(const std::string& vendor) { return *Load(vendor).adapter; }
+
 }  // namespace
 
-std::vector<std::string> AvailableVendors() {
-  std::vector<std::string> out;
-#ifdef HEXSWARM_WITH_FASTDDS
-  out.push_back(kFastDds);
-#endif
-#ifdef HEXSWARM_WITH_CYCLONEDDS
-  out.push_back(kCycloneDds);
-#endif
-  return out;
-}
+std::string LoadVendorModule(const std::string& vendor) { return Load(vendor).path; }
+
+std::vector<std::string> AvailableVendors() { return VendorNames(); }
 
 std::string ResolveVendor(const std::string& flag_value) {
   std::string vendor = flag_value;
@@ -110,7 +107,8 @@ std::string ResolveVendor(const std::string& flag_value) {
     throw TransportError(std::string("no DDS vendor named: pass one or set ") +
                          kDdsVendorEnvVar + "; this build has: " + Listed());
   }
-  if (Built(vendor)) return vendor;
+  const std::vector<VendorInfo> vendors = Vendors();
+  if (FindVendor(vendors, vendor) != nullptr) return vendor;
   NotAvailable(vendor);
 }
 

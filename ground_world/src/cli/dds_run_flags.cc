@@ -8,6 +8,7 @@
 
 #include "hexswarm/core/errors.h"
 #include "hexswarm/transport/transport_factory.h"
+#include "hexswarm/transport/vendor_registry.h"
 #include "hexswarm/world/metrics_report.h"
 
 namespace hexswarm::cli {
@@ -25,8 +26,7 @@ double Percentile(std::vector<double> v, double p) {
 void AddDdsRunFlags(CLI::App* cmd, DdsRunFlags* flags, bool allow_mixed) {
   flags->naming.qos_dir = DefaultQosDir();
   cmd->add_option("--dds", flags->dds,
-                  allow_mixed ? "fastdds, cyclonedds or mixed (default: $HEXSWARM_DDS)"
-                              : "fastdds or cyclonedds (default: $HEXSWARM_DDS)");
+                  DescribeVendorChoices(allow_mixed) + " (default: $HEXSWARM_DDS)");
   cmd->add_option("--mode", flags->mode, "lockstep or realtime");
   cmd->add_option("--rate", flags->rate_hz, "real time: ticks per second");
   cmd->add_option("--domain-base", flags->naming.domain_base,

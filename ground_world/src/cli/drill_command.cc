@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "hexswarm/drill/drill_paths.h"
 #include "hexswarm/drill/drill_report.h"
@@ -13,6 +14,7 @@
 #include "hexswarm/drill/drill_spec.h"
 #include "hexswarm/app/process.h"
 #include "hexswarm/core/errors.h"
+#include "hexswarm/transport/vendor_registry.h"
 
 namespace hexswarm::cli {
 namespace {
@@ -27,6 +29,11 @@ int RunDrillCommand(DrillFlags flags, const StopToken& stop) {
   // Everything is checked before anything starts: the file, refused faults.
   const drill::DrillSpec spec = drill::LoadDrill(flags.file);
   auto& o = flags.options;
+  if (o.dds.empty()) {  // the registry's first vendor
+    const std::vector<std::string> vendors = VendorNames();
+    if (vendors.empty()) throw ConfigError("dds", "(none)", "a DDS vendor; this build has none");
+    o.dds = vendors.front();
+  }
   const drill::DrillPaths paths = drill::DefaultDrillPaths();
   if (o.host_tool.empty()) o.host_tool = o.hosts == "podman" ? paths.podman_tool : paths.netns_tool;
   if (o.probe.empty()) o.probe = paths.probe;
@@ -58,8 +65,8 @@ Command MakeDrillCommand(CLI::App* parent) {
   app->add_option("file", flags->file, "drill YAML (deploy/drills/)")->required();
   app->add_option("--hosts", flags->options.hosts, "netns | podman")
       ->check(CLI::IsMember({"netns", "podman"}));
-  app->add_option("--dds", flags->options.dds, "fastdds | cyclonedds | mixed")
-      ->check(CLI::IsMember({"fastdds", "cyclonedds", "mixed"}));
+  app->add_option("--dds", flags->options.dds, DescribeVendorChoices(true) + " (default: the first)")
+      ->check(CLI::IsMember(FleetChoices()));
   app->add_option("--discovery", flags->options.discovery, "multicast | peers")
       ->check(CLI::IsMember({"multicast", "peers"}));
   app->add_flag("--json", flags->json, "print the result as JSON");

@@ -13,13 +13,10 @@
 #include "hexswarm/dds_world/agent_processes.h"
 #include "hexswarm/dds_world/launch.h"
 #include "hexswarm/scenario/scenario_flags.h"
+#include "hexswarm/transport/vendor_registry.h"
 
 namespace hexswarm::cli {
 namespace {
-
-// In a mixed fleet the world is on Fast DDS.
-constexpr char kMixed[] = "mixed";
-constexpr char kMixedWorldVendor[] = "fastdds";
 
 struct LaunchOptions {
   ScenarioFlags scenario;
@@ -68,14 +65,10 @@ LaunchPlan Plan(LaunchOptions options) {
   plan.scenario = LoadFromFlags(options.scenario);
   plan.world = WorldOptionsFrom(options.dds);
   plan.timeout_s = options.dds.timeout_s;
+  // A vendor, or a mixed fleet over the registry (the world on its first).
   std::string fleet = options.dds.dds;
-  if (fleet == kMixed) {
-    CheckedVendor("fastdds");
-    CheckedVendor("cyclonedds");
-    plan.world_vendor = kMixedWorldVendor;
-  } else {
-    fleet = plan.world_vendor = CheckedVendor(fleet);
-  }
+  if (fleet != kMixedFleet) fleet = CheckedVendor(fleet);
+  plan.world_vendor = FleetVendor(fleet, 0);
   const std::string bin = FindDroneAgent(options.agent_bin);
   plan.naming = options.dds.naming;
   if (plan.naming.domain_base < 0) plan.naming.domain_base = DomainBaseFor(static_cast<int>(getpid()));

@@ -6,24 +6,15 @@
 #include "hexswarm/core/errors.h"
 #include "hexswarm/dds_world/agent_processes.h"
 #include "hexswarm/transport/transport_factory.h"
+#include "hexswarm/transport/vendor_registry.h"
 
 namespace hexswarm {
-namespace {
-
-// In a mixed fleet agents alternate, even ids on Fast DDS and odd ids on
-// Cyclone DDS.
-std::string AgentVendor(const std::string& fleet, int id) {
-  if (fleet != "mixed") return fleet;
-  return id % 2 == 0 ? "fastdds" : "cyclonedds";
-}
-
-}  // namespace
 
 std::vector<AgentGroup> AgentGroups(const std::string& fleet, int drones, int per_process) {
   std::vector<AgentGroup> groups;
   std::map<std::string, std::pair<std::size_t, int>> open;  // vendor -> (group, size)
   for (int id = 0; id < drones; ++id) {
-    const std::string vendor = AgentVendor(fleet, id);
+    const std::string vendor = FleetVendor(fleet, id);
     auto it = open.find(vendor);
     if (it == open.end() || it->second.second >= per_process) {
       groups.push_back({vendor, std::to_string(id)});

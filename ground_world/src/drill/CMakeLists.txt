@@ -16,7 +16,8 @@ target_include_directories(hexswarm_drill PUBLIC
   $<BUILD_INTERFACE:${HEXSWARM_GROUND_WORLD_INCLUDE}>)
 target_link_libraries(hexswarm_drill
   PUBLIC hexswarm::core hexswarm::app nlohmann_json::nlohmann_json
-  PRIVATE hexswarm::qos yaml-cpp fmt::fmt hexswarm::warnings)
+  PRIVATE hexswarm::vendor_registry
+    hexswarm::qos yaml-cpp fmt::fmt hexswarm::warnings)
 
 add_executable(hexswarm_drill_probe probe_main.cc)
 target_link_libraries(hexswarm_drill_probe PRIVATE

@@ -11,6 +11,7 @@
 
 #include "hexswarm/drill/fault_commands.h"
 #include "hexswarm/transport/qos_loader.h"
+#include "hexswarm/transport/vendor_registry.h"
 #include "host_tool.h"
 #include "hexswarm/drill/rtps_ports.h"
 
@@ -208,7 +209,7 @@ class Runner {
     const int incarnation = incarnations_["world"]++;
     const int rate = std::max(1, 1000 / spec_.tick_ms);
     std::vector<std::string> argv = {
-        options_.ground_world, "world", "--dds", AgentVendor(options_.dds, 0), "--mode", "realtime",
+        options_.ground_world, "world", "--dds", FleetVendor(options_.dds, 0), "--mode", "realtime",
         "--rate", std::to_string(rate), "--qos-dir", tool_.QosDir("world"), "--json",
         "--timeout", std::to_string(static_cast<int>(spec_.duration_s - Now()) + 1),
         // Every step's state, so that a restarted world resumes the run.
@@ -221,7 +222,7 @@ class Runner {
   void StartAgent(int agent) {
     const std::string host = "a" + std::to_string(agent);
     const int incarnation = incarnations_[host]++;
-    const std::string vendor = AgentVendor(options_.dds, agent);
+    const std::string vendor = FleetVendor(options_.dds, agent);
     if (incarnation == 0) result_->vendors.push_back(vendor);
     std::vector<std::string> argv = {options_.drone_agent, "--id", std::to_string(agent), "--dds", vendor,
                                      "--mode", "realtime", "--qos-dir", tool_.QosDir(host)};
@@ -236,13 +237,13 @@ class Runner {
   void StartProbe(int agent) {
     const std::string host = "a" + std::to_string(agent);
     const int incarnation = probe_incarnations_[host]++;
-    const std::string vendor = AgentVendor(options_.dds, agent);
+    const std::string vendor = FleetVendor(options_.dds, agent);
     if (incarnation == 0 && !Swarm()) result_->vendors.push_back(vendor);
     const std::string out = options_.work_dir + "/out/" + host + "." + std::to_string(incarnation) + ".jsonl";
     outputs_.push_back(out);
     const std::vector<std::string> argv = {
         options_.probe, "--id", std::to_string(agent), "--dds", vendor, "--qos", options_.qos_file,
-        "--fastdds-xml", tool_.FastDdsXml(host), "--cyclonedds-xml", tool_.CycloneDdsXml(host),
+        "--qos-dir", tool_.QosDir(host),
         "--epoch-ms", std::to_string(epoch_ms_),
         "--end-ms", std::to_string(static_cast<std::int64_t>(spec_.duration_s * 1000)),
         "--period-ms", std::to_string(spec_.period_ms),
@@ -413,11 +414,6 @@ class Runner {
 };
 
 }  // namespace
-
-std::string AgentVendor(const std::string& dds, int agent) {
-  if (dds == "mixed") return agent % 2 == 0 ? "fastdds" : "cyclonedds";
-  return dds;
-}
 
 DrillResult RunDrill(const DrillSpec& spec, const DrillOptions& options, const StopToken& stop) {
   for (const auto& f : spec.faults) {

@@ -63,11 +63,6 @@ void HostTool::Down() {
   }
 }
 
-std::string HostTool::FastDdsXml(const std::string& host) const { return dir_ + "/" + host + "/fastdds_profiles.xml"; }
-std::string HostTool::CycloneDdsXml(const std::string& host) const {
-  return dir_ + "/" + host + "/cyclonedds.xml";
-}
-
 int HostTool::InNetns(const HostCommand& command) {
   auto argv = Verb("netns");
   argv.push_back(command.host);

@@ -6,7 +6,8 @@
 //   exec --run RUN HOST -- CMD (the workload: runs CMD on the host; exec'd)
 //   netns --run RUN HOST -- CMD (root-side tools, nft/tc, in the host's netns)
 //   kill --run RUN HOST        (kill -9 the workload processes of the host)
-// and write DIR/hosts.tsv and DIR/HOST/{fastdds_profiles,cyclonedds}.xml, hexswarm_qos.yaml.
+// and write DIR/hosts.tsv and DIR/HOST/: each vendor's file (from
+// deploy/hosts/templates/<file>.<discovery>.in) and hexswarm_qos.yaml.
 #ifndef HEXSWARM_GROUND_WORLD_DRILL_HOST_TOOL_H_
 #define HEXSWARM_GROUND_WORLD_DRILL_HOST_TOOL_H_
 
@@ -33,13 +34,12 @@ class HostTool {
   void Up(const std::vector<std::string>& hosts, const std::string& discovery);
   void Down();  // never throws
   const std::vector<HostInfo>& Hosts() const { return hosts_; }
-  std::string FastDdsXml(const std::string& host) const;
-  std::string CycloneDdsXml(const std::string& host) const;
   // Returns the command's exit status.
   int InNetns(const HostCommand& command);
   pid_t Start(const std::string& host, const std::vector<std::string>& argv,
               const std::string& log_path, const std::string& stdout_path = "");
-  // The host's qos_profiles directory (drone_agent/ground_world --qos-dir).
+  // The host's qos_profiles directory (--qos-dir): hexswarm_qos.yaml and
+  // each vendor's file, rendered for the host.
   std::string QosDir(const std::string& host) const { return dir_ + "/" + host; }
   void Kill(const std::string& host);
   const std::string& log_path() const { return log_; }

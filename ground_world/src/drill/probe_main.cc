@@ -1,14 +1,13 @@
 // hexswarm_drill_probe: a stand-in swarm member for network drills. It
 // publishes a numbered map delta and intent every period over the real DDS
-// swarm transport (either vendor), takes what arrives, and at the end writes
+// swarm transport (any vendor of the registry), takes what arrives, and at the end writes
 // JSON: what it sent, and every receipt (kind, sender, sequence, send time,
 // receive time). The drill runner turns that into loss by kind and time to
 // recover after each heal. Times are milliseconds since --epoch-ms (wall
 // clock, shared by every namespace and container of one machine).
 //
-//   hexswarm_drill_probe --id N --dds fastdds|cyclonedds --qos FILE
-//       --fastdds-xml FILE --cyclonedds-xml FILE --epoch-ms MS
-//       --end-ms MS [--period-ms 50] [--domain-base D] [--out FILE]
+//   hexswarm_drill_probe --id N --dds VENDOR --qos FILE --qos-dir DIR
+//       --epoch-ms MS --end-ms MS [--period-ms 50] [--domain-base D] [--out FILE]
 #include <chrono>
 #include <cstdint>
 #include <fstream>
@@ -25,6 +24,7 @@
 #include "hexswarm/core/errors.h"
 #include "hexswarm/transport/qos_loader.h"
 #include "hexswarm/transport/transport_factory.h"
+#include "hexswarm/transport/vendor_registry.h"
 
 namespace {
 
@@ -37,8 +37,7 @@ struct Options {
   int id = 0;
   std::string dds;
   std::string qos;
-  std::string fastdds_xml;
-  std::string cyclonedds_xml;
+  std::string qos_dir;
   std::int64_t epoch_ms = 0;
   std::int64_t end_ms = 10000;
   std::int64_t period_ms = 50;
@@ -61,8 +60,7 @@ int Run(const Options& options, const hexswarm::StopToken& stop) {
     config.qos.partitions.global = options.partition_prefix;
     config.qos.partitions.zone_prefix = options.partition_prefix + "_zone_";
   }
-  config.fastdds_profiles_file = options.fastdds_xml;
-  config.cyclonedds_config_file = options.cyclonedds_xml;
+  config.vendor_files = hexswarm::VendorFiles(options.qos_dir);
   config.neighbourhood = hexswarm::Neighbourhood{0, {0}};
   auto transport = hexswarm::CreateSwarmTransport(options.dds, config);
 
@@ -135,10 +133,9 @@ int main(int argc, char** argv) {
   CLI::App app{"hexswarm drill probe: numbered DDS traffic for network drills"};
   Options options;
   app.add_option("--id", options.id, "sender id")->required();
-  app.add_option("--dds", options.dds, "fastdds | cyclonedds")->required();
+  app.add_option("--dds", options.dds, hexswarm::DescribeVendorChoices(false))->required();
   app.add_option("--qos", options.qos, "hexswarm_qos.yaml")->required();
-  app.add_option("--fastdds-xml", options.fastdds_xml, "Fast DDS profiles file");
-  app.add_option("--cyclonedds-xml", options.cyclonedds_xml, "Cyclone DDS config file");
+  app.add_option("--qos-dir", options.qos_dir, "the directory of each vendor's file")->required();
   app.add_option("--epoch-ms", options.epoch_ms, "time origin, ms since the Unix epoch");
   app.add_option("--end-ms", options.end_ms, "stop publishing at this time (ms since --epoch-ms)");
   app.add_option("--period-ms", options.period_ms, "publish period")->check(CLI::Range(1, 10000));

@@ -18,7 +18,7 @@ RunMode ParseRunMode(const std::string& text);
 const char* RunModeName(RunMode mode);
 
 struct RunNaming {
-  // Holds hexswarm_qos.yaml, fastdds_profiles.xml, cyclonedds.xml.
+  // Holds hexswarm_qos.yaml and each vendor's file (vendor_registry.h).
   std::string qos_dir;
   // < 0: the domain ids of hexswarm_qos.yaml; else base, base + 1, base + 2.
   int domain_base = -1;

@@ -3,6 +3,7 @@
 #ifndef HEXSWARM_TRANSPORT_DDS_ENDPOINT_CONFIG_H_
 #define HEXSWARM_TRANSPORT_DDS_ENDPOINT_CONFIG_H_
 
+#include <map>
 #include <string>
 
 #include "hexswarm/core/transport.h"
@@ -19,12 +20,17 @@ struct DdsEndpointConfig {
   QosProfileSet qos;
   // The neighbourhood a swarm transport starts in.
   Neighbourhood neighbourhood{0, {0}};
-  // Transport and discovery settings of each vendor (qos_profiles/*.xml).
-  // Required by the vendor's adapter: an empty or unloadable file throws.
-  std::string fastdds_profiles_file;
-  std::string fastdds_participant_profile = "hexswarm_participant";
-  std::string cyclonedds_config_file;
+  // Transport and discovery settings of each vendor (qos_profiles/*.xml),
+  // by vendor name (VendorFiles(qos_dir), vendor_registry.h). Required by
+  // the vendor's adapter: a missing, empty or unloadable file throws.
+  std::map<std::string, std::string> vendor_files;
 };
+
+// The file of `vendor` in `config`, "" if none.
+inline std::string VendorFile(const DdsEndpointConfig& config, const std::string& vendor) {
+  const auto it = config.vendor_files.find(vendor);
+  return it == config.vendor_files.end() ? std::string() : it->second;
+}
 
 }  // namespace hexswarm
 

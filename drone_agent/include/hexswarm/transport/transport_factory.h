@@ -12,24 +12,29 @@
 
 #include "hexswarm/core/transport.h"
 #include "hexswarm/transport/dds_endpoint_config.h"
+#include "hexswarm/transport/vendor_registry.h"
 #include "hexswarm/transport/world_link.h"
 
 namespace hexswarm {
 
 // The environment variable naming the vendor when no flag does.
 inline constexpr char kDdsVendorEnvVar[] = "HEXSWARM_DDS";
-// The environment variable naming a directory searched first for the
-// adapter modules (libhexswarm_<vendor>.so).
-inline constexpr char kAdapterDirEnvVar[] = "HEXSWARM_ADAPTER_DIR";
-
-// The vendors this build has (their adapter modules were built), in a fixed
-// order: "fastdds", "cyclonedds".
+// The vendors of the registry (vendor_registry.h): those this build has, in
+// a fixed order ("fastdds", "cyclonedds"), then any that
+// $HEXSWARM_ADAPTER_DIR describes. Their modules are searched in
+// $HEXSWARM_ADAPTER_DIR, beside the executable, in ../lib/hexswarm from it,
+// then in the build tree.
 std::vector<std::string> AvailableVendors();
 
 // The vendor to use: `flag_value` if not empty, else the value of the
 // environment variable HEXSWARM_DDS. Throws TransportError if both are empty
 // or the name is not an available vendor.
 std::string ResolveVendor(const std::string& flag_value);
+
+// Loads the vendor's adapter module (once per process) and returns where it
+// was found; throws TransportError naming every place tried. With Vendors()
+// (vendor_registry.h), what a health check of the installation iterates.
+std::string LoadVendorModule(const std::string& vendor);
 
 // Throws TransportError for a vendor that is not available, and whatever the
 // adapter throws when an entity cannot be created.

@@ -19,7 +19,7 @@ inline constexpr int kVendorAdapterVersion = 1;
 
 struct VendorAdapter {
   int version;
-  const char* vendor;  // "fastdds", "cyclonedds"
+  const char* vendor;  // its name in the registry: "fastdds", "cyclonedds", ...
   std::unique_ptr<SwarmTransport> (*create_swarm_transport)(const DdsEndpointConfig&);
   std::unique_ptr<AgentWorldLink> (*create_agent_world_link)(const DdsEndpointConfig&);
   std::unique_ptr<WorldAgentLink> (*create_world_agent_link)(const DdsEndpointConfig&);

@@ -20,7 +20,7 @@ namespace hexswarm::drill {
 
 struct DrillOptions {
   std::string hosts = "netns";         // netns | podman
-  std::string dds = "fastdds";         // fastdds | cyclonedds | mixed
+  std::string dds;                     // a vendor, or "mixed" (vendor_registry.h)
   std::string discovery = "multicast"; // multicast | peers
   std::string host_tool;               // the script for `hosts`
   std::string probe;                   // hexswarm_drill_probe (probe workload)
@@ -74,9 +74,6 @@ struct DrillResult {
 // hosts are down when it returns. ConfigError/RefusedFaultError are thrown
 // before anything starts.
 DrillResult RunDrill(const DrillSpec& spec, const DrillOptions& options, const StopToken& stop);
-
-// The vendor of agent i: options.dds, or alternating for "mixed".
-std::string AgentVendor(const std::string& dds, int agent);
 
 }  // namespace hexswarm::drill
 

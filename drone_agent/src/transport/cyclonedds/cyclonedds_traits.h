@@ -1,0 +1,25 @@
+// The Cyclone DDS adapter's traits for the one module template
+// (transport/dds/vendor_module.h): its name, writer, reader and participant.
+#ifndef HEXSWARM_TRANSPORT_CYCLONEDDS_CYCLONEDDS_TRAITS_H_
+#define HEXSWARM_TRANSPORT_CYCLONEDDS_CYCLONEDDS_TRAITS_H_
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "transport/dds/vendor_module.h"
+#include "transport/cyclonedds/cyclonedds_channels.h"
+
+namespace hexswarm::cyclonedds {
+
+struct Traits : dds::ChannelsOf<CycloneDdsWriter, CycloneDdsReader> {
+  static constexpr char kName[] = "cyclonedds";
+  static std::shared_ptr<CycloneDdsParticipant> MakeParticipant(std::int32_t domain,
+                                                                const std::string& file) {
+    return std::make_shared<CycloneDdsParticipant>(domain, file);
+  }
+};
+
+}  // namespace hexswarm::cyclonedds
+
+#endif  // HEXSWARM_TRANSPORT_CYCLONEDDS_CYCLONEDDS_TRAITS_H_
