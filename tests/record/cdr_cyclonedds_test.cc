@@ -67,7 +67,7 @@ class CdrCycloneLoopback : public ::testing::Test {
  protected:
   CdrCycloneLoopback()
       : config_(testing::FreshTestConfig()),
-        participant_(config_.qos.domains.control, config_.cyclonedds_config_file) {}
+        participant_(config_.qos.domains.control, VendorFile(config_, "cyclonedds")) {}
 
   template <typename Wire, typename Core>
   Bytes WrittenBytes(const Core& in) {

@@ -13,6 +13,7 @@
 #include "hexswarm/core/errors.h"
 #include "hexswarm/node/run_config.h"
 #include "hexswarm/transport/transport_factory.h"
+#include "hexswarm/transport/vendor_registry.h"
 #include "hexswarm/sweep/python_plots.h"
 
 namespace hexswarm::cli {
@@ -24,34 +25,24 @@ struct DoctorFlags {
   std::string qos_dir;
 };
 
-// The vendors hexswarm knows, the Debian package of each one's runtime and
-// the files each reads from the QoS directory.
-struct KnownVendor {
-  const char* name;
-  const char* package;
-  std::vector<std::string> files;
-};
-
-const std::vector<KnownVendor>& KnownVendors() {
-  static const auto* vendors = new std::vector<KnownVendor>{
-      {"fastdds", "libfastrtps2.9", {"fastdds_profiles.xml"}},
-      {"cyclonedds", "libddsc0debian", {"cyclonedds.xml"}},
-  };
-  return *vendors;
-}
-
 doctor::Inputs Gather(const DoctorFlags& flags) {
   doctor::Inputs in;
-  const std::vector<std::string> built = AvailableVendors();
-  for (const KnownVendor& k : KnownVendors()) {
+  // Every vendor of the project (built or not), then any registered apart.
+  const std::vector<VendorInfo> built = Vendors();
+  std::vector<std::string> names = ProjectVendors();
+  for (const VendorInfo& v : built) {
+    if (std::find(names.begin(), names.end(), v.name) == names.end()) names.push_back(v.name);
+  }
+  for (const std::string& name : names) {
     doctor::VendorInputs v;
-    v.name = k.name;
-    v.package = k.package;
-    v.config_files = k.files;
-    v.built = std::find(built.begin(), built.end(), k.name) != built.end();
+    v.name = name;
+    const VendorInfo* info = FindVendor(built, name);
+    v.built = info != nullptr;
     if (v.built) {
+      v.package = info->package;
+      v.config_files = {info->config_file};
       try {
-        v.module_path = AdapterModulePath(k.name);
+        v.module_path = LoadVendorModule(name);
       } catch (const TransportError& e) {
         v.module_error = e.what();
       }
