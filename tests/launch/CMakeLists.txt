@@ -54,6 +54,16 @@ if(HEXSWARM_WITH_FASTDDS AND HEXSWARM_WITH_CYCLONEDDS)
   add_dependencies(newcomer_test ground_world drone_agent)
   gtest_discover_tests(newcomer_test PROPERTIES LABELS dds TIMEOUT 180)
 
+  add_executable(vendor_env_test vendor_env_test.cc)
+  target_compile_definitions(vendor_env_test PRIVATE
+    HEXSWARM_GROUND_WORLD="$<TARGET_FILE:ground_world>"
+    HEXSWARM_DRONE_AGENT="$<TARGET_FILE:drone_agent>"
+    HEXSWARM_TEST_QOS_DIR="${HEXSWARM_QOS_DIR}")
+  target_link_libraries(vendor_env_test PRIVATE
+    hexswarm_launch_test_support GTest::gtest_main hexswarm::warnings)
+  add_dependencies(vendor_env_test ground_world drone_agent)
+  gtest_discover_tests(vendor_env_test PROPERTIES LABELS dds TIMEOUT 180)
+
   add_executable(rogue_test rogue_test.cc)
   target_compile_definitions(rogue_test PRIVATE
     HEXSWARM_GROUND_WORLD="$<TARGET_FILE:ground_world>"

@@ -1,5 +1,6 @@
 #include "transport/cyclonedds/cyclonedds_participant.h"
 
+#include <cstdlib>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -32,16 +33,30 @@ std::string ReadConfig(const std::string& path) {
   return text.str();
 }
 
+// Cyclone reads a configuration as a comma-separated list of XML fragments
+// and file URIs, later ones overriding earlier ones. A user's CYCLONEDDS_URI
+// (which Cyclone itself only reads when no configuration is given) is laid
+// over ours, as it would be over Cyclone's defaults: it is never ignored.
+std::string WithUserOverlay(const std::string& ours) {
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  if (uri == nullptr || *uri == '\0') return ours;
+  return ours + "," + uri;
+}
+
 }  // namespace
 
 CycloneDdsParticipant::CycloneDdsParticipant(std::int32_t domain,
                                              const std::string& config_file) {
-  const std::string config = ReadConfig(config_file);
+  const std::string config = WithUserOverlay(ReadConfig(config_file));
   const auto id = static_cast<dds_domainid_t>(domain);
   std::lock_guard<std::mutex> lock(DomainMutex());
   const dds_entity_t created = dds_create_domain(id, config.c_str());
   if (created < 0 && created != DDS_RETCODE_PRECONDITION_NOT_MET) {  // not "already exists"
-    ThrowCycloneDdsError("create_domain " + std::to_string(domain) + " from '" + config_file + "'",
+    const char* uri = std::getenv("CYCLONEDDS_URI");
+    ThrowCycloneDdsError("create_domain " + std::to_string(domain) + " from '" + config_file + "'" +
+                             (uri != nullptr && *uri != '\0'
+                                  ? std::string(" with CYCLONEDDS_URI='") + uri + "' laid over it"
+                                  : std::string()),
                          created);
   }
   participant_ = Check(dds_create_participant(id, nullptr, nullptr),

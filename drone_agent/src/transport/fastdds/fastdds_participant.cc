@@ -15,6 +15,36 @@ namespace hexswarm::fastdds {
 namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
+namespace {
+
+constexpr char kUserProfilesEnvVar[] = "FASTRTPS_DEFAULT_PROFILES_FILE";
+
+// A user's FASTRTPS_DEFAULT_PROFILES_FILE is honoured, never ignored: it is
+// loaded before ours, and a participant profile of our name in it replaces
+// ours (its transports and discovery). A file that cannot be loaded, or that
+// does not define our profile (so that nothing of it would apply), is
+// refused naming the variable. Called under the profiles lock.
+void LoadUserProfiles(dds::DomainParticipantFactory* factory, const std::string& profile) {
+  const char* file = std::getenv(kUserProfilesEnvVar);
+  if (file == nullptr || *file == '\0') return;
+  static bool loaded = false;  // once per process, as Fast DDS keeps profiles
+  if (loaded) return;
+  if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {
+    ThrowFastDdsError(std::string(kUserProfilesEnvVar) + "='" + file + "'",
+                      "Fast DDS cannot load it (see its log above)");
+  }
+  dds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    ThrowFastDdsError(std::string(kUserProfilesEnvVar) + "='" + file + "'",
+                      "it defines no participant profile '" + profile +
+                          "', the one hexswarm's participants use: name your profile so "
+                          "(qos_profiles/fastdds_profiles.xml has ours), or unset the variable");
+  }
+  loaded = true;
+}
+
+}  // namespace
+
 FastDdsParticipant::FastDdsParticipant(std::int32_t domain, const std::string& profiles_file,
                                        const std::string& profile) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
@@ -33,6 +63,7 @@ FastDdsParticipant::FastDdsParticipant(std::int32_t domain, const std::string& p
   to_stderr->stderr_threshold(dds::Log::Kind::Info);
   dds::Log::ClearConsumers();
   dds::Log::RegisterConsumer(std::move(to_stderr));
+  LoadUserProfiles(factory, profile);
   if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     if (profiles_file.empty()) {
       ThrowFastDdsError("participant profile '" + profile + "'",
