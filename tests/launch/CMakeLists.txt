@@ -17,15 +17,23 @@ target_link_libraries(agent_node_test PRIVATE
 add_test(NAME agent_node_test COMMAND agent_node_test)
 set_tests_properties(agent_node_test PROPERTIES LABELS unit)
 
-if(HEXSWARM_WITH_FASTDDS AND HEXSWARM_WITH_CYCLONEDDS)
-  add_executable(launch_test launch_test.cc)
-  target_compile_definitions(launch_test PRIVATE
+# hexswarm_process_test(<name> <libraries...>): a test program that runs
+# ground_world and drone_agent as processes (their paths and the QoS
+# directory compiled in), over the launch test support.
+function(hexswarm_process_test name)
+  add_executable(${name} ${name}.cc)
+  target_compile_definitions(${name} PRIVATE
     HEXSWARM_GROUND_WORLD="$<TARGET_FILE:ground_world>"
-    HEXSWARM_DRONE_AGENT="$<TARGET_FILE:drone_agent>")
-  target_link_libraries(launch_test PRIVATE
-    hexswarm::sim hexswarm::scenario hexswarm::vendor_registry hexswarm_launch_test_support
-    nlohmann_json::nlohmann_json GTest::gtest_main hexswarm::warnings)
-  add_dependencies(launch_test ground_world drone_agent)
+    HEXSWARM_DRONE_AGENT="$<TARGET_FILE:drone_agent>"
+    HEXSWARM_TEST_QOS_DIR="${HEXSWARM_QOS_DIR}")
+  target_link_libraries(${name} PRIVATE
+    ${ARGN} hexswarm_launch_test_support GTest::gtest_main hexswarm::warnings)
+  add_dependencies(${name} ground_world drone_agent)
+endfunction()
+
+if(HEXSWARM_WITH_FASTDDS AND HEXSWARM_WITH_CYCLONEDDS)
+  hexswarm_process_test(launch_test
+    hexswarm::sim hexswarm::scenario hexswarm::vendor_registry nlohmann_json::nlohmann_json)
   foreach(_case fastdds cyclonedds mixed cyclonedds_grouped mixed_grouped)
     add_test(NAME launch_${_case} COMMAND launch_test
       --gtest_filter=Fleets/LaunchEqualsInProcess.SameMetricsAndHash/${_case})
@@ -45,35 +53,14 @@ if(HEXSWARM_WITH_FASTDDS AND HEXSWARM_WITH_CYCLONEDDS)
   add_test(NAME launch_teardown COMMAND launch_test --gtest_filter=LaunchTeardown.*)
   set_tests_properties(launch_teardown PROPERTIES LABELS dds TIMEOUT 120)
 
-  add_executable(newcomer_test newcomer_test.cc)
-  target_compile_definitions(newcomer_test PRIVATE
-    HEXSWARM_GROUND_WORLD="$<TARGET_FILE:ground_world>"
-    HEXSWARM_DRONE_AGENT="$<TARGET_FILE:drone_agent>")
-  target_link_libraries(newcomer_test PRIVATE
-    hexswarm_launch_test_support nlohmann_json::nlohmann_json GTest::gtest_main hexswarm::warnings)
-  add_dependencies(newcomer_test ground_world drone_agent)
+  hexswarm_process_test(newcomer_test nlohmann_json::nlohmann_json)
   gtest_discover_tests(newcomer_test PROPERTIES LABELS dds TIMEOUT 180)
 
-  add_executable(vendor_env_test vendor_env_test.cc)
-  target_compile_definitions(vendor_env_test PRIVATE
-    HEXSWARM_GROUND_WORLD="$<TARGET_FILE:ground_world>"
-    HEXSWARM_DRONE_AGENT="$<TARGET_FILE:drone_agent>"
-    HEXSWARM_TEST_QOS_DIR="${HEXSWARM_QOS_DIR}")
-  target_link_libraries(vendor_env_test PRIVATE
-    hexswarm_launch_test_support GTest::gtest_main hexswarm::warnings)
-  add_dependencies(vendor_env_test ground_world drone_agent)
+  hexswarm_process_test(vendor_env_test)
   gtest_discover_tests(vendor_env_test PROPERTIES LABELS dds TIMEOUT 180)
 
-  add_executable(rogue_test rogue_test.cc)
-  target_compile_definitions(rogue_test PRIVATE
-    HEXSWARM_GROUND_WORLD="$<TARGET_FILE:ground_world>"
-    HEXSWARM_DRONE_AGENT="$<TARGET_FILE:drone_agent>"
-    HEXSWARM_TEST_QOS_DIR="${HEXSWARM_QOS_DIR}")
-  target_link_libraries(rogue_test PRIVATE
-    hexswarm::sim hexswarm::scenario hexswarm::agent_node hexswarm::transport_dds
-    hexswarm_launch_test_support nlohmann_json::nlohmann_json GTest::gtest_main
-    hexswarm::warnings)
-  add_dependencies(rogue_test ground_world drone_agent)
+  hexswarm_process_test(rogue_test hexswarm::sim hexswarm::scenario hexswarm::agent_node
+    hexswarm::transport_dds nlohmann_json::nlohmann_json)
   add_test(NAME rogue_input COMMAND rogue_test)
   set_tests_properties(rogue_input PROPERTIES LABELS dds TIMEOUT 180)
 endif()
