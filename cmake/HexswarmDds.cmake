@@ -50,6 +50,7 @@ hexswarm_dds_vendor_option(cyclonedds ${_found}
 
 # hexswarm_dds_vendor(<vendor> INTERNAL <target> MODULE_SOURCE <file>
 #                     CONFIG_FILE <file in a qos_profiles dir> [PACKAGE <Debian package>]
+#                     [RMW <RMW_IMPLEMENTATION name,...>]
 #                     [DESCRIPTOR_DIR <dir>])
 # The vendor's adapter module, libhexswarm_<vendor>.so, from its module source
 # (its traits and HEXSWARM_VENDOR_MODULE, transport/dds/vendor_module.h) and
@@ -61,7 +62,7 @@ hexswarm_dds_vendor_option(cyclonedds ${_found}
 # HEXSWARM_DDS_VENDORS lists every vendor registered, in order;
 # HEXSWARM_DDS_VENDOR_DIR_<vendor> is set for those with a DESCRIPTOR_DIR.
 function(hexswarm_dds_vendor vendor)
-  cmake_parse_arguments(ARG "" "INTERNAL;MODULE_SOURCE;CONFIG_FILE;PACKAGE;DESCRIPTOR_DIR" ""
+  cmake_parse_arguments(ARG "" "INTERNAL;MODULE_SOURCE;CONFIG_FILE;PACKAGE;RMW;DESCRIPTOR_DIR" ""
     ${ARGN})
   set(_dir ${HEXSWARM_ADAPTER_DIR})
   if(ARG_DESCRIPTOR_DIR)
@@ -81,11 +82,11 @@ function(hexswarm_dds_vendor vendor)
     file(WRITE ${_dir}/${vendor}.vendor
       "# hexswarm DDS vendor (written by CMake, hexswarm_dds_vendor)\n"
       "name = ${vendor}\nconfig_file = ${ARG_CONFIG_FILE}\n"
-      "package = ${ARG_PACKAGE}\n")
+      "package = ${ARG_PACKAGE}\nrmw = ${ARG_RMW}\n")
     set_property(GLOBAL PROPERTY HEXSWARM_DDS_VENDOR_DIR_${vendor} ${_dir})
   else()
     set_property(GLOBAL APPEND PROPERTY HEXSWARM_BUILTIN_VENDOR_ROWS
-      "    {\"${vendor}\", \"${ARG_CONFIG_FILE}\", \"${ARG_PACKAGE}\"},\n")
+      "    {\"${vendor}\", \"${ARG_CONFIG_FILE}\", \"${ARG_PACKAGE}\", \"${ARG_RMW}\"},\n")
     # Whatever links the factory gets the modules built.
     add_dependencies(hexswarm_transport_dds hexswarm_module_${vendor})
   endif()

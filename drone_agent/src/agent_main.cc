@@ -133,13 +133,15 @@ int main(int argc, char** argv) {
   AgentFlags flags;
   flags.naming.qos_dir = hexswarm::DefaultQosDir();
   app.add_option("--dds", flags.dds,
-                 hexswarm::DescribeVendorChoices(false) + " (default: $HEXSWARM_DDS)");
+                 hexswarm::DescribeVendorChoices(false) + " (" + hexswarm::kVendorDefaultHelp + ")");
   app.add_option("--id", flags.ids, "this drone's id, 0 to drones - 1 (several: one thread each)")
       ->required()
       ->delimiter(',');
   app.add_option("--mode", flags.mode, "lockstep or realtime");
   app.add_option("--domain-base", flags.naming.domain_base,
-                 "domain ids base, base+1, base+2 (default: those of hexswarm_qos.yaml)");
+                 "domain ids base, base+1, base+2 (default: 3 x $ROS_DOMAIN_ID if set, else "
+                 "those of hexswarm_qos.yaml)")
+      ->check(CLI::Range(0, hexswarm::kMaxDomainBase));
   app.add_option("--run-name", flags.naming.run_name,
                  "partition names of this run (default: those of hexswarm_qos.yaml)");
   app.add_option("--qos-dir", flags.naming.qos_dir, "the qos_profiles directory");
@@ -148,5 +150,8 @@ int main(int argc, char** argv) {
                "restarted agent: get the map back from the peers (resync) and number messages after the step");
   hexswarm::AddScenarioFlags(&app, &flags.scenario);
   return hexswarm::cli::ParseAndRun("drone_agent", &app, argc, argv,
-                                     [&] { return RunAgent(flags, stop); });
+                                     [&] {
+    flags.naming.domain_base = hexswarm::ResolveDomainBase(flags.naming.domain_base);
+    return RunAgent(flags, stop);
+  });
 }

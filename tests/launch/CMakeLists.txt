@@ -11,6 +11,11 @@ target_link_libraries(inbox_gatherer_test PRIVATE
 add_test(NAME inbox_gatherer_test COMMAND inbox_gatherer_test)
 set_tests_properties(inbox_gatherer_test PROPERTIES LABELS unit)
 
+add_executable(run_config_test run_config_test.cc)
+target_link_libraries(run_config_test PRIVATE
+  hexswarm::agent_node GTest::gtest_main hexswarm::warnings)
+gtest_discover_tests(run_config_test PROPERTIES LABELS unit)
+
 add_executable(agent_node_test agent_node_test.cc)
 target_link_libraries(agent_node_test PRIVATE
   hexswarm::agent_node GTest::gtest_main hexswarm::warnings)

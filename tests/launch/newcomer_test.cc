@@ -57,5 +57,32 @@ TEST(Newcomer, LaunchShowsItsProgressOnStderrAndKeepsStdoutForTheResult) {
   EXPECT_TRUE(NoneRemain(n.run_name, std::chrono::seconds(5)));
 }
 
+// The conventions ROS 2 users bring: with no --dds and no --domain-base,
+// RMW_IMPLEMENTATION picks the vendor and ROS_DOMAIN_ID places the domains
+// (3 x id + 0, 1, 2); with neither, the vendor is cyclonedds. The world's
+// hint for starting agents says what it chose.
+TEST(Newcomer, RosVariablesChooseTheVendorAndTheDomains) {
+  struct Case {
+    std::vector<std::string> env;
+    std::string expected;
+  };
+  const Case cases[] = {
+      {{"ROS_DOMAIN_ID=7"}, "drone_agent --dds cyclonedds --id ID --domain-base 21"},
+      {{"ROS_DOMAIN_ID=7", "RMW_IMPLEMENTATION=rmw_fastrtps_cpp"},
+       "drone_agent --dds fastdds --id ID --domain-base 21"},
+      {{"ROS_DOMAIN_ID=7", "RMW_IMPLEMENTATION=rmw_fastrtps_cpp", "HEXSWARM_DDS=cyclonedds"},
+       "drone_agent --dds cyclonedds --id ID --domain-base 21"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args{"env", "-u", "HEXSWARM_DDS", "-u", "RMW_IMPLEMENTATION"};
+    args.insert(args.end(), c.env.begin(), c.env.end());
+    args.insert(args.end(), {HEXSWARM_GROUND_WORLD, "world", "--run-name", NamingFor("ros").run_name,
+                             "--timeout", "4", "--width", "8", "--height", "8", "--drones", "1"});
+    const Finished f = Collect(Spawn(args), std::chrono::seconds(60));
+    EXPECT_EQ(f.exit_code, 1) << f.err;
+    EXPECT_NE(f.err.find(c.expected), std::string::npos) << c.expected << "\n" << f.err;
+  }
+}
+
 }  // namespace
 }  // namespace hexswarm::testing

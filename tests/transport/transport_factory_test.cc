@@ -46,7 +46,51 @@ TEST(TransportFactory, EnvironmentVariableNamesTheVendorWhenNoFlagDoes) {
     EXPECT_THROW(ResolveVendor("no_such_vendor"), TransportError) << "the flag wins";
   }
   ASSERT_EQ(unsetenv(kDdsVendorEnvVar), 0);
-  EXPECT_THROW(ResolveVendor(""), TransportError);
+}
+
+bool Built(const std::string& vendor) {
+  for (const auto& v : AvailableVendors()) {
+    if (v == vendor) return true;
+  }
+  return false;
+}
+
+TEST(TransportFactory, NothingNamedMeansTheDocumentedDefault) {
+  ASSERT_EQ(unsetenv(kDdsVendorEnvVar), 0);
+  ASSERT_EQ(unsetenv(kRmwImplementationEnvVar), 0);
+  if (Built(kDefaultVendor)) {
+    EXPECT_EQ(ResolveVendor(""), kDefaultVendor);
+  } else {
+    EXPECT_THROW(ResolveVendor(""), TransportError) << "never another vendor instead";
+  }
+}
+
+TEST(TransportFactory, RmwImplementationNamesTheVendorWhenNothingOfOursDoes) {
+  ASSERT_EQ(unsetenv(kDdsVendorEnvVar), 0);
+  const std::pair<const char*, const char*> rmws[] = {{"rmw_cyclonedds_cpp", "cyclonedds"},
+                                                      {"rmw_fastrtps_cpp", "fastdds"},
+                                                      {"rmw_fastrtps_dynamic_cpp", "fastdds"}};
+  for (const auto& [rmw, vendor] : rmws) {
+    if (!Built(vendor)) continue;
+    ASSERT_EQ(setenv(kRmwImplementationEnvVar, rmw, 1), 0);
+    EXPECT_EQ(ResolveVendor(""), vendor) << rmw;
+    for (const auto& v : AvailableVendors()) {
+      EXPECT_EQ(ResolveVendor(v), v) << "--dds wins over " << rmw;
+      ASSERT_EQ(setenv(kDdsVendorEnvVar, v.c_str(), 1), 0);
+      EXPECT_EQ(ResolveVendor(""), v) << "HEXSWARM_DDS wins over " << rmw;
+      ASSERT_EQ(unsetenv(kDdsVendorEnvVar), 0);
+    }
+  }
+  ASSERT_EQ(setenv(kRmwImplementationEnvVar, "rmw_connextdds", 1), 0);
+  try {
+    ResolveVendor("");
+    ADD_FAILURE() << "an RMW of no vendor here is refused";
+  } catch (const TransportError& e) {
+    EXPECT_NE(std::string(e.what()).find("RMW_IMPLEMENTATION='rmw_connextdds' names no DDS vendor"),
+              std::string::npos)
+        << e.what();
+  }
+  ASSERT_EQ(unsetenv(kRmwImplementationEnvVar), 0);
 }
 
 TEST(TransportFactory, EveryVendorOfTheRegistryHasALoadableModule) {

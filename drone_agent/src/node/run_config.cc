@@ -1,5 +1,6 @@
 #include "hexswarm/node/run_config.h"
 
+#include <cerrno>
 #include <cstdlib>
 
 #include "hexswarm/core/errors.h"
@@ -27,6 +28,21 @@ std::string DefaultQosDir() {
   const char* env = std::getenv(kQosDirEnvVar);
   if (env != nullptr && *env != '\0') return env;
   return HEXSWARM_SOURCE_QOS_DIR;
+}
+
+int ResolveDomainBase(int flag_value) {
+  if (flag_value >= 0) return flag_value;
+  const char* env = std::getenv(kRosDomainIdEnvVar);
+  if (env == nullptr || *env == '\0') return -1;
+  char* end = nullptr;
+  errno = 0;
+  const long id = std::strtol(env, &end, 10);
+  if (errno != 0 || *end != '\0' || id < 0 || id > kMaxRosDomainId) {
+    throw ConfigError(kRosDomainIdEnvVar, std::string("'") + env + "'",
+                      "an integer from 0 to " + std::to_string(kMaxRosDomainId) +
+                          " (hexswarm's domains are 3 x ROS_DOMAIN_ID + 0, 1, 2)");
+  }
+  return 3 * static_cast<int>(id);
 }
 
 int DomainBaseFor(int number) {

@@ -97,17 +97,34 @@ std::string LoadVendorModule(const std::string& vendor) { return Load(vendor).pa
 
 std::vector<std::string> AvailableVendors() { return VendorNames(); }
 
+namespace {
+
+// The vendor RMW_IMPLEMENTATION names, as ROS 2 users set it; "" if unset.
+std::string RmwVendor(const std::vector<VendorInfo>& vendors) {
+  const char* env = std::getenv(kRmwImplementationEnvVar);
+  if (env == nullptr || *env == '\0') return "";
+  std::string known;
+  for (const VendorInfo& v : vendors) {
+    if (v.HasRmw(env)) return v.name;
+    if (!v.rmw.empty()) known += (known.empty() ? "" : "; ") + v.rmw + " for " + v.name;
+  }
+  throw TransportError(std::string(kRmwImplementationEnvVar) + "='" + env +
+                       "' names no DDS vendor of this build (known: " +
+                       (known.empty() ? "none" : known) + "); pass --dds or set " +
+                       kDdsVendorEnvVar);
+}
+
+}  // namespace
+
 std::string ResolveVendor(const std::string& flag_value) {
+  const std::vector<VendorInfo> vendors = Vendors();
   std::string vendor = flag_value;
   if (vendor.empty()) {
     const char* env = std::getenv(kDdsVendorEnvVar);
     if (env != nullptr) vendor = env;
   }
-  if (vendor.empty()) {
-    throw TransportError(std::string("no DDS vendor named: pass one or set ") +
-                         kDdsVendorEnvVar + "; this build has: " + Listed());
-  }
-  const std::vector<VendorInfo> vendors = Vendors();
+  if (vendor.empty()) vendor = RmwVendor(vendors);
+  if (vendor.empty()) vendor = kDefaultVendor;
   if (FindVendor(vendors, vendor) != nullptr) return vendor;
   NotAvailable(vendor);
 }

@@ -26,11 +26,12 @@ double Percentile(std::vector<double> v, double p) {
 void AddDdsRunFlags(CLI::App* cmd, DdsRunFlags* flags, bool allow_mixed) {
   flags->naming.qos_dir = DefaultQosDir();
   cmd->add_option("--dds", flags->dds,
-                  DescribeVendorChoices(allow_mixed) + " (default: $HEXSWARM_DDS)");
+                  DescribeVendorChoices(allow_mixed) + " (" + kVendorDefaultHelp + ")");
   cmd->add_option("--mode", flags->mode, "lockstep or realtime");
   cmd->add_option("--rate", flags->rate_hz, "real time: ticks per second");
   cmd->add_option("--domain-base", flags->naming.domain_base,
-                  "domain ids base, base+1, base+2");
+                  "domain ids base, base+1, base+2 (default: 3 x $ROS_DOMAIN_ID if set)")
+      ->check(CLI::Range(0, kMaxDomainBase));
   cmd->add_option("--run-name", flags->naming.run_name, "partition names of this run");
   cmd->add_option("--qos-dir", flags->naming.qos_dir, "the qos_profiles directory");
   cmd->add_option("--timeout", flags->timeout_s, "give up after this many seconds (0: never)");

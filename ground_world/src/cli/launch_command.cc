@@ -73,6 +73,7 @@ LaunchPlan Plan(LaunchOptions options) {
   plan.world_vendor = FleetVendor(fleet, 0);
   const std::string bin = FindDroneAgent(options.agent_bin);
   plan.naming = options.dds.naming;
+  plan.naming.domain_base = ResolveDomainBase(plan.naming.domain_base);
   if (plan.naming.domain_base < 0) plan.naming.domain_base = DomainBaseFor(static_cast<int>(getpid()));
   if (plan.naming.run_name.empty()) plan.naming.run_name = "hx" + std::to_string(getpid());
   for (const AgentGroup& g : AgentGroups(fleet, plan.scenario.drones, options.per_process)) {

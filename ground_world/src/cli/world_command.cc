@@ -22,12 +22,10 @@ struct WorldOptions {
 };
 
 // How an agent joins this world: its vendor, naming and the same scenario.
-std::string StartHint(const WorldOptions& o, const std::string& vendor) {
+std::string StartHint(const RunNaming& naming, const std::string& vendor) {
   std::string hint = "start each with: drone_agent --dds " + vendor + " --id ID";
-  if (o.dds.naming.domain_base >= 0) {
-    hint += " --domain-base " + std::to_string(o.dds.naming.domain_base);
-  }
-  if (!o.dds.naming.run_name.empty()) hint += " --run-name " + o.dds.naming.run_name;
+  if (naming.domain_base >= 0) hint += " --domain-base " + std::to_string(naming.domain_base);
+  if (!naming.run_name.empty()) hint += " --run-name " + naming.run_name;
   return hint + " and the scenario flags given here";
 }
 
@@ -41,8 +39,11 @@ int RunWorld(const WorldOptions& options, const StopToken& stop) {
   }
   const std::string vendor = CheckedVendor(options.dds.dds);
   world_options.log = &std::cerr;
-  world_options.start_hint = StartHint(options, vendor);
-  auto link = CreateWorldAgentLink(vendor, MakeRunConfig(options.dds.naming, -1));
+
+  RunNaming naming = options.dds.naming;
+  naming.domain_base = ResolveDomainBase(naming.domain_base);
+  world_options.start_hint = StartHint(naming, vendor);
+  auto link = CreateWorldAgentLink(vendor, MakeRunConfig(naming, -1));
   WorldNode world(scenario, link.get(), world_options);
   const auto progress = MakeProgress("world");
   world.AddObserver(progress.get());

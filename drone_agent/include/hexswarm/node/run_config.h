@@ -32,6 +32,19 @@ inline constexpr char kQosDirEnvVar[] = "HEXSWARM_QOS_DIR";
 // $HEXSWARM_QOS_DIR if set, else the source tree's qos_profiles/.
 std::string DefaultQosDir();
 
+// ROS 2's domain, honoured when no --domain-base is given: hexswarm's three
+// domains are 3 x ROS_DOMAIN_ID + 0, 1, 2 (so that swarms of different
+// ROS_DOMAIN_IDs never share a domain), for ROS_DOMAIN_ID 0 to 75.
+inline constexpr char kRosDomainIdEnvVar[] = "ROS_DOMAIN_ID";
+inline constexpr int kMaxRosDomainId = 75;
+// The largest --domain-base: its three domains end at 229, the last domain id
+// the RTPS port mapping gives both vendors.
+inline constexpr int kMaxDomainBase = 227;
+// `flag_value` if >= 0 (a --domain-base), else 3 x $ROS_DOMAIN_ID if set,
+// else -1 (the caller's default). Throws ConfigError naming ROS_DOMAIN_ID
+// for a value that is not an integer from 0 to 75.
+int ResolveDomainBase(int flag_value);
+
 // A domain base (a multiple of 3, base + 2 < 230) derived from a number, e.g.
 // a process id, so that parallel runs don't collide.
 int DomainBaseFor(int number);

@@ -26,10 +26,20 @@ inline constexpr char kDdsVendorEnvVar[] = "HEXSWARM_DDS";
 // then in the build tree.
 std::vector<std::string> AvailableVendors();
 
-// The vendor to use: `flag_value` if not empty, else the value of the
-// environment variable HEXSWARM_DDS. Throws TransportError if both are empty
-// or the name is not an available vendor.
+// ROS 2's choice of middleware, honoured when nothing of ours names a vendor.
+inline constexpr char kRmwImplementationEnvVar[] = "RMW_IMPLEMENTATION";
+// The vendor when nothing names one.
+inline constexpr char kDefaultVendor[] = "cyclonedds";
+
+// The vendor to use, the first of: `flag_value` (--dds), $HEXSWARM_DDS, the
+// vendor $RMW_IMPLEMENTATION names (rmw_cyclonedds_cpp, rmw_fastrtps_cpp:
+// the registry's rmw names), kDefaultVendor. Throws TransportError for an
+// RMW_IMPLEMENTATION that names no vendor, or a vendor that is not built
+// (never a fallback to another one).
 std::string ResolveVendor(const std::string& flag_value);
+// What --dds help says of it.
+inline constexpr char kVendorDefaultHelp[] =
+    "default: $HEXSWARM_DDS, else the vendor $RMW_IMPLEMENTATION names, else cyclonedds";
 
 // Loads the vendor's adapter module (once per process) and returns where it
 // was found; throws TransportError naming every place tried. With Vendors()

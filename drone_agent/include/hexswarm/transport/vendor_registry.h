@@ -11,6 +11,7 @@
 //   name = zenoh                  # --dds zenoh; module libhexswarm_zenoh.so
 //   config_file = zenoh.json5     # in a qos_profiles directory
 //   package = libzenohc           # optional: the Debian package of its runtime
+//   rmw = rmw_zenoh_cpp           # optional: RMW_IMPLEMENTATION names meaning it
 // Vendor-free.
 #ifndef HEXSWARM_TRANSPORT_VENDOR_REGISTRY_H_
 #define HEXSWARM_TRANSPORT_VENDOR_REGISTRY_H_
@@ -26,6 +27,13 @@ struct VendorInfo {
   std::string config_file;  // its transport and discovery file: "fastdds_profiles.xml"
   std::string origin;       // "built in", or the descriptor file
   std::string package;      // the Debian package of its runtime library ("" if none)
+  // The ROS 2 RMW_IMPLEMENTATION names that mean this vendor, comma-separated
+  // ("rmw_cyclonedds_cpp"; "" if none).
+  std::string rmw;
+  bool HasRmw(const std::string& name) const {
+    std::string list = "," + rmw + ",";
+    return !name.empty() && list.find("," + name + ",") != std::string::npos;
+  }
   // The adapter module: libhexswarm_<name>.so (vendor_adapter.h).
   std::string Module() const { return "libhexswarm_" + name + ".so"; }
   // The host tools' template of config_file for a discovery kind

@@ -22,4 +22,5 @@ hexswarm_dds_vendor(cyclonedds
   INTERNAL hexswarm_cyclonedds_internal
   MODULE_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds_module.cc
   CONFIG_FILE cyclonedds.xml
-  PACKAGE libddsc0debian)
+  PACKAGE libddsc0debian
+  RMW rmw_cyclonedds_cpp)

@@ -39,4 +39,5 @@ hexswarm_dds_vendor(fastdds
   INTERNAL hexswarm_fastdds_internal
   MODULE_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/fastdds_module.cc
   CONFIG_FILE fastdds_profiles.xml
-  PACKAGE libfastrtps2.9)
+  PACKAGE libfastrtps2.9
+  RMW rmw_fastrtps_cpp,rmw_fastrtps_dynamic_cpp)
