@@ -10,12 +10,16 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake ninja-build pkg-config \
   libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev \
   libcli11-dev nlohmann-json3-dev libfmt-dev libzstd-dev liblz4-dev \
+  libwebsocketpp-dev libasio-dev \
   libfastrtps-dev libfastcdr-dev fastddsgen cyclonedds-dev cyclonedds-tools \
   python3 python3-matplotlib python3-numpy python3-scipy \
   libxml2-utils iproute2 procps \
-  nftables iptables podman runc netavark aardvark-dns util-linux podman-compose
+  nftables iptables podman runc netavark aardvark-dns util-linux podman-compose \
+  chromium fonts-dejavu-core
 # Node.js and npm run the MCAP cross-check with Foxglove's own reader
-# (tests/record; packages from its package-lock.json, `npm ci`). Debian's
+# (tests/record) and the live view's tests with Foxglove's WebSocket client
+# and playwright-core driving the chromium above (tests/view); packages from
+# their package-lock.json files, `npm ci`. Debian's
 # unless the machine already has them (NodeSource's nodejs conflicts with
 # Debian's npm package); node 18 or newer.
 if ! command -v npm >/dev/null 2>&1; then

@@ -100,3 +100,4 @@ target_sources(ground_world PRIVATE
 )
 target_link_libraries(ground_world PRIVATE hexswarm::sweep)
 add_subdirectory(src/record)  # MCAP recording, CDR, Foxglove encoders
+add_subdirectory(src/view)  # the live view: Foxglove WebSocket server and page

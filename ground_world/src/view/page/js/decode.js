@@ -1,0 +1,89 @@
+// The contract's JSON messages, decoded for drawing: foxglove.Grid (visits
+// and obstacles, base64 packed cells), foxglove.SceneUpdate (entity
+// "drones": spheres, id labels, target lines; entity "borders"), and time
+// stamps.
+
+// foxglove.NumericType of a grid field: its reader and size.
+const NUMERIC = {
+  1: [(v, o) => v.getUint8(o), 1],
+  3: [(v, o) => v.getUint16(o, true), 2],
+  5: [(v, o) => v.getUint32(o, true), 4],
+};
+
+function base64Bytes(text) {
+  const raw = atob(text);
+  const bytes = new Uint8Array(raw.length);
+  for (let i = 0; i < raw.length; i++) bytes[i] = raw.charCodeAt(i);
+  return bytes;
+}
+
+// { sec, nsec } as nanoseconds in a BigInt.
+export function timeNs(stamp) {
+  return stamp ? BigInt(stamp.sec) * 1000000000n + BigInt(stamp.nsec) : 0n;
+}
+
+export function decodeGrid(msg) {
+  const bytes = base64Bytes(msg.data);
+  const cols = msg.column_count;
+  const rows = cols > 0 && msg.row_stride > 0 ? Math.floor(bytes.length / msg.row_stride) : 0;
+  const field = (name) => msg.fields.find((f) => f.name === name);
+  const view = new DataView(bytes.buffer);
+  const visits = new Uint32Array(cols * rows);
+  const obstacle = new Uint8Array(cols * rows);
+  const read = (f, target) => {
+    if (!f || !NUMERIC[f.type]) return;
+    const [get] = NUMERIC[f.type];
+    for (let y = 0; y < rows; y++) {
+      for (let x = 0; x < cols; x++) {
+        target[y * cols + x] = get(view, y * msg.row_stride + x * msg.cell_stride + f.offset);
+      }
+    }
+  };
+  read(field("visits"), visits);
+  read(field("obstacle"), obstacle);
+  let maxVisits = 0;
+  for (const v of visits) if (v > maxVisits) maxVisits = v;
+  const origin = msg.pose?.position ?? { x: 0, y: 0 };
+  return {
+    cols, rows, visits, obstacle, maxVisits,
+    cellX: msg.cell_size.x, cellY: msg.cell_size.y, originX: origin.x, originY: origin.y,
+    time: timeNs(msg.timestamp),
+  };
+}
+
+function colourCss(c) {
+  const to255 = (v) => Math.round(Math.min(1, Math.max(0, v)) * 255);
+  return `rgb(${to255(c.r)},${to255(c.g)},${to255(c.b)})`;
+}
+
+function segments(lines) {
+  const out = [];
+  for (const line of lines ?? []) {
+    for (let i = 0; i + 1 < line.points.length; i += 2) {
+      const a = line.points[i], b = line.points[i + 1];
+      out.push([a.x, a.y, b.x, b.y]);
+    }
+  }
+  return out;
+}
+
+// { drones: [{ id, x, y, colour, linkUp }], targets: [[x0,y0,x1,y1]], borders, time }
+export function decodeScene(msg) {
+  const scene = { drones: [], targets: [], borders: [], time: 0n };
+  for (const entity of msg.entities ?? []) {
+    if (entity.id === "drones") {
+      scene.time = timeNs(entity.timestamp);
+      (entity.spheres ?? []).forEach((s, i) => {
+        const label = entity.texts?.[i]?.text ?? String(i);
+        scene.drones.push({
+          id: label, x: s.pose.position.x, y: s.pose.position.y,
+          colour: colourCss(s.color), linkUp: !(s.color.r > 0.5 && s.color.b < 0.5),
+        });
+      });
+      scene.targets = segments(entity.lines);
+    } else if (entity.id === "borders") {
+      scene.borders = segments(entity.lines);
+    }
+  }
+  return scene;
+}

@@ -1,0 +1,104 @@
+// Draws the map: visit heat and obstacles (one pixel a cell, scaled up
+// without smoothing), subarea borders, a line from each drone to its
+// target, the drones (blue, red when the link is down) and their ids.
+// The map keeps the grid's proportions, y up as in Foxglove's 3D panel.
+import { fitCanvas } from "./canvas.js";
+
+const BACKGROUND = [11, 13, 17];
+const UNVISITED = [27, 31, 39];
+const OBSTACLE = [91, 97, 109];
+const LOW = [47, 107, 58];    // visited once
+const HIGH = [232, 226, 58];  // visited most
+
+let cellImage = null;  // an offscreen canvas, one pixel a cell
+
+function heat(v, max) {
+  if (v === 0) return UNVISITED;
+  const f = max <= 1 ? 0 : Math.log(v) / Math.log(max);
+  return LOW.map((lo, i) => Math.round(lo + (HIGH[i] - lo) * f));
+}
+
+function paintCells(grid) {
+  if (!cellImage || cellImage.width !== grid.cols || cellImage.height !== grid.rows) {
+    cellImage = new OffscreenCanvas(grid.cols, grid.rows);
+  }
+  const ctx = cellImage.getContext("2d");
+  const image = ctx.createImageData(grid.cols, grid.rows);
+  for (let y = 0; y < grid.rows; y++) {
+    const row = (grid.rows - 1 - y) * grid.cols;  // y up
+    for (let x = 0; x < grid.cols; x++) {
+      const i = y * grid.cols + x;
+      const rgb = grid.obstacle[i] ? OBSTACLE : heat(grid.visits[i], grid.maxVisits);
+      const p = (row + x) * 4;
+      image.data[p] = rgb[0];
+      image.data[p + 1] = rgb[1];
+      image.data[p + 2] = rgb[2];
+      image.data[p + 3] = 255;
+    }
+  }
+  ctx.putImageData(image, 0, 0);
+}
+
+// Where the map goes in the canvas (CSS pixels): the grid fitted, centred.
+export function mapGeometry(canvas, grid) {
+  const w = canvas.clientWidth, h = canvas.clientHeight;
+  const worldW = grid.cols * grid.cellX, worldH = grid.rows * grid.cellY;
+  const scale = Math.min(w / worldW, h / worldH);
+  const left = Math.floor((w - worldW * scale) / 2), top = Math.floor((h - worldH * scale) / 2);
+  return {
+    left, top, scale, width: worldW * scale, height: worldH * scale,
+    toX: (x) => left + (x - grid.originX) * scale,
+    toY: (y) => top + (worldH - (y - grid.originY)) * scale,
+  };
+}
+
+function strokeSegments(ctx, g, segments, colour, width) {
+  ctx.strokeStyle = colour;
+  ctx.lineWidth = width;
+  ctx.beginPath();
+  for (const [x0, y0, x1, y1] of segments) {
+    ctx.moveTo(g.toX(x0), g.toY(y0));
+    ctx.lineTo(g.toX(x1), g.toY(y1));
+  }
+  ctx.stroke();
+}
+
+function drawDrones(ctx, g, grid, scene) {
+  const cellPx = grid.cellX * g.scale;
+  const radius = Math.max(2.5, cellPx * 0.42);
+  const labels = cellPx >= 6;
+  ctx.font = `${Math.max(9, Math.min(13, Math.round(cellPx)))}px system-ui, sans-serif`;
+  ctx.textBaseline = "bottom";
+  for (const d of scene.drones) {
+    if (!labels && d.linkUp) continue;  // crowded: ids of lost links only
+    ctx.fillStyle = d.linkUp ? "#ffffff" : "#ff8080";
+    ctx.fillText(d.id, g.toX(d.x) + radius, g.toY(d.y) - radius * 0.6);
+  }
+  for (const d of scene.drones) {
+    ctx.fillStyle = d.colour;
+    ctx.beginPath();
+    ctx.arc(g.toX(d.x), g.toY(d.y), radius, 0, 2 * Math.PI);
+    ctx.fill();
+  }
+}
+
+// Returns the geometry used (for the tests' pixel checks), or null.
+export function drawMap(canvas, state) {
+  const [ctx, w, h] = fitCanvas(canvas);
+  ctx.fillStyle = `rgb(${BACKGROUND})`;
+  ctx.fillRect(0, 0, w, h);
+  const grid = state.grid;
+  if (!grid || grid.cols === 0 || grid.rows === 0) return null;
+  const g = mapGeometry(canvas, grid);
+  paintCells(grid);
+  ctx.imageSmoothingEnabled = false;
+  ctx.drawImage(cellImage, g.left, g.top, g.width, g.height);
+  const scene = state.scene;
+  if (scene) {
+    strokeSegments(ctx, g, scene.borders, "rgba(230,230,230,0.85)", Math.max(1, g.scale * 0.08));
+    strokeSegments(ctx, g, scene.targets, "rgba(255,204,0,0.75)", Math.max(1, g.scale * 0.12));
+    drawDrones(ctx, g, grid, scene);
+  }
+  return { left: g.left, top: g.top, scale: g.scale, cols: grid.cols, rows: grid.rows,
+           cellX: grid.cellX, cellY: grid.cellY, originX: grid.originX, originY: grid.originY };
+}

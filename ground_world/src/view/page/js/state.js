@@ -1,0 +1,84 @@
+// What the page shows, fed by the WebSocket stream and by /api/frame
+// replies; `dirty` asks the next animation frame to draw.
+import { decodeGrid, decodeScene, timeNs } from "./decode.js";
+
+const MAX_EVENTS = 200;
+
+export function createState() {
+  return {
+    info: null,          // /api/info
+    grid: null,          // decodeGrid()
+    scene: null,         // decodeScene()
+    metrics: null,       // the latest hexswarm.Metrics message
+    curve: [],           // [step, coverage %], by step
+    events: [],          // { step, level, name, message }, oldest first
+    eventCount: 0,
+    stepTimes: new Map(),  // log time (string of ns) -> step, from metrics
+    dirty: true,
+  };
+}
+
+export function applyGrid(state, msg) {
+  state.grid = decodeGrid(msg);
+  state.dirty = true;
+}
+
+export function applyScene(state, msg) {
+  state.scene = decodeScene(msg);
+  state.dirty = true;
+}
+
+// Adds the step to the curve. Returns true when it does not follow the
+// last one (a seek, a loop, frames dropped, a page opened midway): the
+// caller then fetches the history up to it (applyFrame).
+export function applyMetrics(state, msg) {
+  const curve = state.curve;
+  const last = curve.length ? curve[curve.length - 1][0] : null;
+  state.metrics = msg;
+  state.stepTimes.set(String(timeNs(msg.timestamp)), msg.step);
+  state.dirty = true;
+  if (last !== null && msg.step <= last) {
+    while (curve.length && curve[curve.length - 1][0] >= msg.step) curve.pop();  // back in time
+    state.events = state.events.filter((e) => e.step === null || e.step < msg.step);
+  }
+  curve.push([msg.step, msg.coverage_percent]);
+  return last === null || msg.step !== last + 1;
+}
+
+// A Log message; its step from its time stamp (else the latest step).
+export function applyEvent(state, msg) {
+  const known = state.stepTimes.get(String(timeNs(msg.timestamp)));
+  const step = known ?? (state.metrics ? state.metrics.step : null);
+  state.events.push({ step, level: msg.level, name: msg.name, message: msg.message });
+  if (state.events.length > MAX_EVENTS) state.events.shift();
+  state.eventCount++;
+  state.dirty = true;
+}
+
+// A /api/frame reply: the history up to its step, merged with what the
+// stream brought since; its grid and scene unless the stream is ahead.
+export function applyFrame(state, frame) {
+  const n = frame.step;
+  if (n === null) return;
+  const ahead = state.metrics && state.metrics.step > n;
+  if (!ahead) {
+    if (frame.grid) state.grid = decodeGrid(frame.grid);
+    if (frame.scene) state.scene = decodeScene(frame.scene);
+    if (frame.metrics) {
+      state.metrics = frame.metrics;
+      state.stepTimes.set(String(timeNs(frame.metrics.timestamp)), frame.metrics.step);
+    }
+  }
+  const newerPoints = state.curve.filter(([s]) => s > n);
+  const newerEvents = state.events.filter((e) => e.step !== null && e.step > n);
+  state.curve = frame.curve.concat(newerPoints);
+  state.events = frame.events.concat(newerEvents).slice(-MAX_EVENTS);
+  state.eventCount = frame.event_count + newerEvents.length;
+  state.dirty = true;
+}
+
+// The step a scene or grid belongs to (by its time stamp), or null.
+export function stepAt(state, time) {
+  const step = state.stepTimes.get(String(time));
+  return step === undefined ? null : step;
+}
