@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <set>
@@ -164,7 +165,7 @@ Cell DroneCell(const SyntheticRun& run, int drone, int step) {
 
 Cell TargetCell(const SyntheticRun& run, int drone, int step) {
   const Cell c = DroneCell(run, drone, step);
-  return Cell{(c.x + 5) % run.width, c.y};
+  return Cell{std::min(c.x + 5, run.width - 1), c.y};
 }
 
 bool LinkUp(const SyntheticRun& run, int drone, int step) {

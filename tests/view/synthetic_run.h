@@ -47,7 +47,7 @@ struct Cell {
 
 // Where `drone` is after `step`'s move.
 Cell DroneCell(const SyntheticRun& run, int drone, int step);
-// Where it heads: 5 cells ahead on its row.
+// Where it heads: 5 cells ahead on its row (the last cell at most).
 Cell TargetCell(const SyntheticRun& run, int drone, int step);
 bool LinkUp(const SyntheticRun& run, int drone, int step);
 bool IsObstacle(const SyntheticRun& run, int x, int y);

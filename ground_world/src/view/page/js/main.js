@@ -13,7 +13,13 @@ const INFO_POLL_MS = 1000;
 const state = createState();
 const decoder = new TextDecoder();
 // Read by the tests: frames drawn, time per draw, the map's geometry.
-const stats = { framesDrawn: 0, drawMs: [], stamps: [], fps: 0, geometry: null, fetches: 0 };
+// stepsDrawn counts draws of a new step's scene, decodeMs the time spent
+// parsing and decoding messages as they arrive.
+// animationFrames counts the browser's animation frames: what it would
+// give the page at most.
+const stats = { framesDrawn: 0, stepsDrawn: 0, drawMs: [], decodeMs: 0, stamps: [], fps: 0,
+                geometry: null, fetches: 0, animationFrames: 0 };
+let drawnSceneTime = null;
 let controls = null;
 let fetching = null;   // the step of the /api/frame request in flight
 let fetchAgain = null;
@@ -38,29 +44,67 @@ function refetch(step) {
     });
 }
 
-function onMessage(topic, logTime, bytes) {
+// Grids and scenes are decoded when drawn, so that those a busy page skips
+// cost nothing; metrics and events at once (the curve and the list keep all).
+const pending = { grid: null, scene: null };
+
+function parse(bytes) {
+  const t0 = performance.now();
   const msg = JSON.parse(decoder.decode(bytes));
-  if (topic === "/world/grid") applyGrid(state, msg);
-  else if (topic === "/world/scene") applyScene(state, msg);
-  else if (topic === "/world/events") applyEvent(state, msg);
+  stats.decodeMs += performance.now() - t0;
+  return msg;
+}
+
+function decodePending() {
+  if (pending.grid) applyGrid(state, parse(pending.grid));
+  if (pending.scene) applyScene(state, parse(pending.scene));
+  pending.grid = pending.scene = null;
+}
+
+function onMessage(topic, logTime, bytes) {
+  if (topic === "/world/grid") {
+    pending.grid = bytes;  // drawn with the next scene
+    if (!state.scene) state.dirty = state.mapDirty = true;
+    return;
+  }
+  if (topic === "/world/scene") {
+    pending.scene = bytes;
+    state.dirty = state.mapDirty = true;
+    return;
+  }
+  const msg = parse(bytes);
+  if (topic === "/world/events") applyEvent(state, msg);
   else if (topic === "/world/metrics") {
     if (applyMetrics(state, msg)) refetch(msg.step);
     controls?.setStep(msg.step);
   }
 }
 
-function draw() {
+function drawMapNow() {
   const t0 = performance.now();
   stats.geometry = drawMap(document.getElementById("map"), state);
-  const info = state.info;
-  const last = info && info.mode === "replay" ? info.last_step : null;
-  drawCurve(document.getElementById("curve"), state.curve, last, state.metrics?.step);
-  updatePanels(state, stats.fps);
   const t1 = performance.now();
   stats.framesDrawn++;
   stats.drawMs.push(t1 - t0);
   if (stats.drawMs.length > 600) stats.drawMs.shift();
-  stats.stamps.push(t1);
+  const sceneTime = state.scene ? state.scene.time : null;
+  if (sceneTime !== drawnSceneTime) {
+    drawnSceneTime = sceneTime;
+    stats.stepsDrawn++;
+    stats.stamps.push(t1);  // frames/s: new steps shown per second
+  }
+}
+
+function draw() {
+  if (state.mapDirty) {
+    decodePending();
+    state.mapDirty = false;
+    drawMapNow();
+  }
+  const info = state.info;
+  const last = info && info.mode === "replay" ? info.last_step : null;
+  drawCurve(document.getElementById("curve"), state.curve, last, state.metrics?.step);
+  updatePanels(state, stats.fps);
   const body = document.body.dataset;
   body.step = state.metrics ? String(state.metrics.step) : "";
   body.sceneTime = state.scene ? String(state.scene.time) : "";
@@ -68,6 +112,7 @@ function draw() {
 }
 
 function animate() {
+  stats.animationFrames++;
   const now = performance.now();
   while (stats.stamps.length && stats.stamps[0] < now - 1000) stats.stamps.shift();
   stats.fps = stats.stamps.length;
@@ -79,15 +124,23 @@ function animate() {
   requestAnimationFrame(animate);
 }
 
-function onInfo(info) {
+function showInfo(info) {
   state.info = info;
   showMode(info);
-  if (info.mode === "replay" && !controls) controls = new ReplayControls(info, onInfo);
+}
+
+function onInfo(info) {
+  if (controls) {
+    controls.show(info);  // calls showInfo
+    return;
+  }
+  showInfo(info);
+  if (info.mode === "replay") controls = new ReplayControls(info, showInfo);
 }
 
 async function start() {
   window.hexswarmView = { state, stats, controls: () => controls };
-  window.addEventListener("resize", () => (state.dirty = true));
+  window.addEventListener("resize", () => (state.dirty = state.mapDirty = true));
   requestAnimationFrame(animate);
   onInfo(await getInfo());
   applyFrame(state, await getFrame(null));
@@ -97,8 +150,7 @@ async function start() {
     onState: (connected) => showConnection(connected),
     onStatus: (level, text) => console.warn("server:", text),
   });
-  setInterval(() => getInfo().then((i) => (controls ? controls.show(i) : onInfo(i))).catch(() => {}),
-              INFO_POLL_MS);
+  setInterval(() => getInfo().then(onInfo).catch(() => {}), INFO_POLL_MS);
   setInterval(() => updatePanels(state, stats.fps), 500);
   document.body.dataset.ready = "1";
 }

@@ -14,18 +14,20 @@ export function createState() {
     events: [],          // { step, level, name, message }, oldest first
     eventCount: 0,
     stepTimes: new Map(),  // log time (string of ns) -> step, from metrics
-    dirty: true,
+    dirty: true,     // something to show: draw at the next animation frame
+    mapDirty: true,  // the map too (a new scene; a grid alone waits for its scene)
   };
 }
 
 export function applyGrid(state, msg) {
   state.grid = decodeGrid(msg);
   state.dirty = true;
+  if (!state.scene) state.mapDirty = true;
 }
 
 export function applyScene(state, msg) {
   state.scene = decodeScene(msg);
-  state.dirty = true;
+  state.dirty = state.mapDirty = true;
 }
 
 // Adds the step to the curve. Returns true when it does not follow the
@@ -74,7 +76,7 @@ export function applyFrame(state, frame) {
   state.curve = frame.curve.concat(newerPoints);
   state.events = frame.events.concat(newerEvents).slice(-MAX_EVENTS);
   state.eventCount = frame.event_count + newerEvents.length;
-  state.dirty = true;
+  state.dirty = state.mapDirty = true;
 }
 
 // The step a scene or grid belongs to (by its time stamp), or null.
