@@ -42,3 +42,8 @@ foreach(_node_test ws_client browser)
   set_tests_properties(view_${_node_test}_test PROPERTIES LABELS integration TIMEOUT 300
     SKIP_RETURN_CODE 77)
 endforeach()
+
+# A benchmark (prints figures; not a test): what a live view costs the run.
+add_executable(view_publish_bench view_publish_bench.cc)
+target_link_libraries(view_publish_bench PRIVATE hexswarm::view hexswarm_view_test_support
+  hexswarm::foxglove CLI11::CLI11 hexswarm::warnings)

@@ -80,6 +80,9 @@ TEST(WorldHistory, EmptyAndBadMessages) {
   EXPECT_TRUE(h.Add("/other", 1, MakePayload("anything")));
   EXPECT_EQ(h.ignored(), 2u);
   EXPECT_TRUE(json::parse(h.FrameJson(std::nullopt))["grid"].is_null());
+  WorldHistory live(WorldHistory::Keep::kLatest);
+  EXPECT_TRUE(live.Add(kSceneTopic, 1, MakePayload("{\"entities\":[]}")));
+  EXPECT_FALSE(live.Add(kMetricsTopic, 1, MakePayload("{not json")));
 }
 
 }  // namespace

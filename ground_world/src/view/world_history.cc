@@ -67,7 +67,7 @@ const std::vector<TimedPayload>* WorldHistory::Frames(const std::string& topic) 
 bool WorldHistory::Add(const std::string& topic, std::uint64_t log_time, const Payload& payload) {
   if (topic == kEventsTopic) {
     std::optional<EventEntry> e = ParseEvent(*payload, log_time);
-    if (!e) return ++ignored_, false;
+    if (!e) return Ignore();
     events_.push_back(std::move(*e));
     if (keep_ == Keep::kLatest && events_.size() > max_events_) events_.erase(events_.begin());
     return true;
@@ -76,10 +76,12 @@ bool WorldHistory::Add(const std::string& topic, std::uint64_t log_time, const P
   if (frames == nullptr) return true;  // not a world channel
   if (topic == kMetricsTopic) {
     const std::optional<StepPoint> p = ParseMetrics(*payload, log_time);
-    if (!p) return ++ignored_, false;
+    if (!p) return Ignore();
     steps_.push_back(*p);
-  } else if (!json::accept(*payload)) {
-    return ++ignored_, false;
+  } else if (keep_ == Keep::kEveryFrame && !json::accept(*payload)) {
+    // A recording's frames are checked once, when it is read; a live run's
+    // come from its own encoders and are not parsed on its thread.
+    return Ignore();
   }
   if (keep_ == Keep::kLatest) frames->clear();
   frames->push_back(TimedPayload{log_time, payload});

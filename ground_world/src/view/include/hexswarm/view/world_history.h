@@ -54,7 +54,9 @@ class WorldHistory {
 
   // Takes a message of any topic; keeps those of the world channels.
   // Messages arrive in log-time order. Returns false for a world message
-  // that is not what its schema says (counted in ignored()).
+  // that is not what its schema says (counted in ignored()): metrics and
+  // events always parsed, grids and scenes checked to be JSON when every
+  // frame is kept (a recording), not in a live run (kLatest).
   bool Add(const std::string& topic, std::uint64_t log_time, const Payload& payload);
 
   const std::vector<StepPoint>& steps() const { return steps_; }
@@ -75,6 +77,10 @@ class WorldHistory {
 
  private:
   std::vector<TimedPayload>* Frames(const std::string& topic);
+  bool Ignore() {
+    ++ignored_;
+    return false;
+  }
   const std::vector<TimedPayload>* Frames(const std::string& topic) const;
 
   Keep keep_;
