@@ -108,6 +108,62 @@ TEST_F(ReplayServerTest, StreamsTheReplayToASubscriberInLogTimeOrder) {
   EXPECT_EQ(view.stats().frames_dropped, 0u);
 }
 
+// The metrics steps a subscriber receives until `count` arrived.
+std::vector<int> MetricsSteps(RawWsClient* c, ChannelId metrics, std::size_t count) {
+  c->SendText(Subscribe(3, metrics));
+  std::vector<int> steps;
+  while (steps.size() < count) {
+    const auto f = ReadUntil(c, [](const view_test::WsFrame& w) { return w.opcode == 2 && w.payload[0] == 1; });
+    if (!f) break;
+    steps.push_back(json::parse(f->payload.substr(kMessageDataHeaderSize))["step"].get<int>());
+  }
+  return steps;
+}
+
+ChannelId MetricsChannel(const ReplaySource& source) {
+  for (const ViewChannel& c : source.channels()) {
+    if (c.topic == "/world/metrics") return c.id;
+  }
+  return 0;
+}
+
+TEST_F(ReplayServerTest, LoopsBackToTheFirstStep) {
+  ReplaySource source(path_, ReplayOptions{200.0, true, false});
+  ViewService view(AnyPort(), source);
+  RawWsClient c(view.port(), kSubprotocol);
+  c.Read(2000);
+  c.Read(2000);
+  const std::vector<int> steps = MetricsSteps(&c, MetricsChannel(source), 3 * std::size_t(run_.steps));
+  ASSERT_EQ(steps.size(), 3 * std::size_t(run_.steps));
+  int wraps = 0;
+  for (std::size_t i = 1; i < steps.size(); ++i) {
+    if (steps[i] == steps[i - 1] + 1) continue;
+    EXPECT_EQ(steps[i - 1], run_.steps - 1) << "a jump from " << steps[i - 1] << " to " << steps[i];
+    EXPECT_EQ(steps[i], 0);
+    ++wraps;
+  }
+  EXPECT_GE(wraps, 1);
+}
+
+TEST_F(ReplayServerTest, StopsOnTheLastStepWithoutLoop) {
+  ReplaySource source(path_, ReplayOptions{200.0, false, false});
+  ViewService view(AnyPort(), source);
+  json info;
+  for (int i = 0; i < 100; ++i) {
+    info = json::parse(view_test::HttpRequestTo(view.port(), "GET", "/api/info").body);
+    if (!info["playing"].get<bool>()) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  EXPECT_FALSE(info["playing"].get<bool>());
+  EXPECT_TRUE(info["at_end"].get<bool>());
+  EXPECT_EQ(info["step"], run_.steps - 1);
+  // Play at the end starts again from the first step.
+  info = json::parse(view_test::HttpRequestTo(view.port(), "POST", "/api/control?play=1&rate=0.01",
+                                              "X-Hexswarm-View: 1\r\n").body);
+  EXPECT_EQ(info["step"], 0);
+  EXPECT_TRUE(info["playing"].get<bool>());
+}
+
 TEST(LiveServer, AClientThatStopsReadingDropsFramesAndNeverHoldsUpThePublisher) {
   LiveFeed feed;
   const WorldChannels world = AddWorldChannels(&feed);
