@@ -8,7 +8,7 @@
 //   node browser_test.mjs MAKE_RECORDING SERVE WORK_DIR
 // HEXSWARM_VIEW_FIGURE=FILE.png also saves the screenshot there (docs).
 import assert from "node:assert/strict";
-import { copyFileSync, mkdtempSync, readFileSync } from "node:fs";
+import { copyFileSync, mkdtempSync, readFileSync, rmSync } from "node:fs";
 import { join } from "node:path";
 import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
@@ -19,8 +19,11 @@ const DRONE_UP = [26, 102, 255];  // the scene's sphere colours (0.1, 0.4, 1.0)
 const DRONE_DOWN = [255, 26, 26];  // (1.0, 0.1, 0.1)
 const OBSTACLE = [91, 97, 109];   // draw_map.js
 
+// A new, empty profile each run (removed after it).
+const profile = mkdtempSync(join(work, "profile-"));
+
 async function openBrowser() {
-  return chromium.launchPersistentContext(mkdtempSync(join(work, "profile-")), {
+  return chromium.launchPersistentContext(profile, {
     executablePath: "/usr/bin/chromium",
     headless: true,
     viewport: { width: 1280, height: 800 },
@@ -168,6 +171,7 @@ async function run() {
     }
   } finally {
     await context.close();
+    rmSync(profile, { recursive: true, force: true });
   }
 }
 
