@@ -7,6 +7,7 @@
 #   src/drill      network-failure drills on separate hosts, and their probe
 #   src/doctor     what each feature needs, checked on this host
 #   src/record     MCAP recording, the CDR of the wire messages, Foxglove messages
+#   src/view       the live view: a Foxglove WebSocket server and its page
 #   src/cli        the ground_world commands
 # Public headers are in include/hexswarm/<layer>/; a folder's other headers
 # are its own.
@@ -21,6 +22,7 @@ add_subdirectory(src/sweep)
 add_subdirectory(src/drill)
 add_subdirectory(src/doctor)
 add_subdirectory(src/record)
+add_subdirectory(src/view)
 
 add_executable(ground_world
   src/cli/main.cc

@@ -56,7 +56,7 @@ doctor::Inputs Gather(const DoctorFlags& flags) {
   in.tmp_dir = tmp != nullptr && *tmp != '\0' ? tmp : "/tmp";
 #ifdef HEXSWARM_SOURCE_DIR
   // Built from a source tree: its tests' node packages.
-  for (const char* dir : {"tests/record"}) {
+  for (const char* dir : {"tests/record", "tests/view"}) {
     in.node_test_dirs.push_back(std::string(HEXSWARM_SOURCE_DIR) + "/" + dir);
   }
 #endif
