@@ -8,6 +8,7 @@ add_library(hexswarm_core
   src/core/drone_map.cc
   src/core/path_planner.cc
   src/core/agent_params.cc
+  src/core/algorithms.cc
   src/core/zones.cc
   src/core/intent_table.cc
   src/core/rnn_coordinator.cc

@@ -16,17 +16,7 @@ add_subdirectory(src/dds_world)
 add_subdirectory(src/sweep)
 add_subdirectory(src/drill)
 
-add_executable(ground_world
-  src/cli/main.cc
-  src/cli/run_command.cc
-  src/cli/world_command.cc
-  src/cli/launch_command.cc
-  src/cli/dds_run_flags.cc
-  src/cli/sweep_command.cc
-  src/cli/sweep_merge_command.cc
-  src/cli/plot_command.cc
-  src/cli/drill_command.cc
-)
-target_link_libraries(ground_world PRIVATE
-  hexswarm::sim hexswarm::scenario_flags hexswarm::app hexswarm::dds_world
-  hexswarm::transport_dds hexswarm::sweep hexswarm::drill CLI11::CLI11 hexswarm::warnings)
+add_subdirectory(src/cli)
+
+add_executable(ground_world src/cli/main.cc)
+target_link_libraries(ground_world PRIVATE hexswarm::ground_world_cli hexswarm::warnings)

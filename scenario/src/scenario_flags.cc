@@ -15,7 +15,6 @@ struct Flag {
 };
 
 constexpr Flag kFlags[] = {
-    {"--algorithm", "algorithm", "pso, qrnn, qrnn-src, hrnn-src or whrnn-src"},
     {"--grid", "grid", "square or hex (default follows the algorithm)"},
     {"--width", "width", "grid width in cells"},
     {"--height", "height", "grid height in cells"},
@@ -34,19 +33,19 @@ constexpr Flag kFlags[] = {
 
 }  // namespace
 
-void AddScenarioFlags(CLI::App* cmd, ScenarioFlags* flags) {
+void AddScenarioFlags(CLI::App* cmd, ScenarioFlags* flags, const AlgorithmTable& algorithms) {
   cmd->add_option("--config", flags->config, "YAML scenario file");
-  for (const Flag& f : kFlags) {
-    const std::string key = f.key;
+  const auto add = [cmd, flags](const char* flag, std::string key, const std::string& help) {
     cmd->add_option_function<std::string>(
-        f.flag, [flags, key](const std::string& v) { flags->values[key] = v; },
-        f.help);
-  }
+        flag, [flags, key](const std::string& v) { flags->values[key] = v; }, help);
+  };
+  add("--algorithm", "algorithm", algorithms.Names(" or "));
+  for (const Flag& f : kFlags) add(f.flag, f.key, f.help);
   cmd->add_option("--set", flags->sets,
                   "any scenario key, as key=value (e.g. --set pso.inertia=0.6)");
 }
 
-Scenario LoadFromFlags(const ScenarioFlags& flags) {
+Scenario LoadFromFlags(const ScenarioFlags& flags, const AlgorithmTable& algorithms) {
   Overrides overrides;
   for (const auto& [key, value] : flags.values) overrides.emplace_back(key, value);
   for (const std::string& kv : flags.sets) {
@@ -56,7 +55,7 @@ Scenario LoadFromFlags(const ScenarioFlags& flags) {
     }
     overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
   }
-  return LoadScenario(flags.config, overrides);
+  return LoadScenario(flags.config, overrides, algorithms);
 }
 
 }  // namespace hexswarm

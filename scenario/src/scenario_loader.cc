@@ -118,7 +118,7 @@ void ApplyOverrides(YAML::Node* root, const Overrides& overrides) {
   }
 }
 
-Scenario Build(const YAML::Node& root) {
+Scenario Build(const YAML::Node& root, const AlgorithmTable& algorithms) {
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     if (!TopKeys().count(key)) {
@@ -129,9 +129,8 @@ Scenario Build(const YAML::Node& root) {
   }
   Scenario s;
   if (root["algorithm"]) {
-    s.agent.algorithm = ParseAlgorithm(
-        As<std::string>(root["algorithm"], "algorithm",
-                        "pso, qrnn, qrnn-src, hrnn-src, whrnn-src"));
+    s.agent.algorithm =
+        algorithms.Find(As<std::string>(root["algorithm"], "algorithm", algorithms.Names()));
   }
   ApplyAlgorithmDefaults(&s.agent);
   s.grid.kind = DefaultGrid(s.agent.algorithm);
@@ -219,22 +218,23 @@ std::string Num(double v) {
 
 }  // namespace
 
-Scenario LoadScenarioFromText(const std::string& yaml_text,
-                              const Overrides& overrides) {
+Scenario LoadScenarioFromText(const std::string& yaml_text, const Overrides& overrides,
+                              const AlgorithmTable& algorithms) {
   YAML::Node root = ParseText(yaml_text, "(text)");
   ApplyOverrides(&root, overrides);
-  return Build(root);
+  return Build(root, algorithms);
 }
 
-Scenario LoadScenario(const std::string& yaml_path, const Overrides& overrides) {
-  if (yaml_path.empty()) return LoadScenarioFromText("", overrides);
+Scenario LoadScenario(const std::string& yaml_path, const Overrides& overrides,
+                      const AlgorithmTable& algorithms) {
+  if (yaml_path.empty()) return LoadScenarioFromText("", overrides, algorithms);
   std::ifstream in(yaml_path);
   if (!in) throw ConfigError("config", "'" + yaml_path + "'", "a readable YAML file");
   std::stringstream text;
   text << in.rdbuf();
   YAML::Node root = ParseText(text.str(), "'" + yaml_path + "'");
   ApplyOverrides(&root, overrides);
-  return Build(root);
+  return Build(root, algorithms);
 }
 
 std::vector<std::pair<std::string, std::string>> DescribeScenario(const Scenario& s) {

@@ -1,6 +1,7 @@
 // Every algorithm reaches full coverage on many random maps: several sizes,
 // densities and drone counts, 1 x N corridors, a single drone, more drones
 // than subareas, and regions walled off against the edge.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -41,8 +42,15 @@ bool HasDeadlockProtection(Algorithm a) {
   return a == Algorithm::kWhrnnSrc || a == Algorithm::kPso;
 }
 
+// The algorithm's row in the table: the stream of its own random maps.
+std::uint64_t RowOf(Algorithm a) {
+  const AlgorithmTable& table = BuiltinAlgorithms();
+  return static_cast<std::uint64_t>(std::find(table.rows().begin(), table.rows().end(), a) -
+                                    table.rows().begin());
+}
+
 TEST_P(Coverage, FiftyRandomMaps) {
-  Rng rng(2024, static_cast<std::uint64_t>(GetParam()));
+  Rng rng(2024, RowOf(GetParam()));
   const int maps = HasDeadlockProtection(GetParam()) ? 50 : 60;
   int finished = 0;
   for (int i = 0; i < maps; ++i) {

@@ -3,27 +3,7 @@
 #include <algorithm>
 #include <tuple>
 
-#include "hexswarm/core/pso_coordinator.h"
-#include "hexswarm/core/rnn_coordinator.h"
-
 namespace hexswarm {
-namespace {
-
-constexpr std::uint64_t kPsoStreamTag = 0x70736f;  // "pso"
-
-std::unique_ptr<Coordinator> MakeCoordinator(const Grid& grid,
-                                             const AgentParams& params,
-                                             DroneId id, int num_drones,
-                                             std::uint64_t seed) {
-  if (params.algorithm == Algorithm::kPso) {
-    return std::make_unique<PsoCoordinator>(
-        grid, params, num_drones,
-        Rng(seed, MixStream(kPsoStreamTag, static_cast<std::uint64_t>(id))));
-  }
-  return std::make_unique<RnnCoordinator>(grid, params, num_drones);
-}
-
-}  // namespace
 
 DroneAgent::DroneAgent(const Grid& grid, const AgentParams& params, DroneId id,
                        int num_drones, std::uint64_t seed, PathPlanner* scratch)
@@ -35,7 +15,7 @@ DroneAgent::DroneAgent(const Grid& grid, const AgentParams& params, DroneId id,
       own_planner_(scratch ? nullptr : std::make_unique<PathPlanner>(grid)),
       planner_(scratch ? scratch : own_planner_.get()),
       intents_(num_drones, grid.num_subareas()),
-      coordinator_(MakeCoordinator(grid, params, id, num_drones, seed)),
+      coordinator_(params.algorithm.spec().make_coordinator({grid, params, id, num_drones, seed})),
       last_delta_seq_(static_cast<std::size_t>(num_drones), -1),
       last_intent_seq_(static_cast<std::size_t>(num_drones), -1) {}
 

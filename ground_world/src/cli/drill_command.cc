@@ -59,7 +59,7 @@ int RunDrillCommand(DrillFlags flags, const StopToken& stop) {
 
 }  // namespace
 
-Command MakeDrillCommand(CLI::App* parent) {
+Command MakeDrillCommand(CLI::App* parent, const Context& /*context*/) {
   auto flags = std::make_shared<DrillFlags>();
   CLI::App* app = parent->add_subcommand("drill", "run a network-failure drill on separate hosts");
   app->add_option("file", flags->file, "drill YAML (deploy/drills/)")->required();

@@ -8,7 +8,7 @@
 
 namespace hexswarm::cli {
 
-Command MakeDrillCommand(CLI::App* parent);
+Command MakeDrillCommand(CLI::App* parent, const Context& context);
 
 }  // namespace hexswarm::cli
 

@@ -20,6 +20,7 @@ namespace {
 
 struct LaunchOptions {
   ScenarioFlags scenario;
+  const AlgorithmTable* algorithms = nullptr;  // the program's
   DdsRunFlags dds;
   int agents = 0;
   int per_process = 1;
@@ -62,7 +63,7 @@ LaunchPlan Plan(LaunchOptions options) {
     options.scenario.values["drones"] = std::to_string(options.agents);
   }
   LaunchPlan plan;
-  plan.scenario = LoadFromFlags(options.scenario);
+  plan.scenario = LoadFromFlags(options.scenario, *options.algorithms);
   plan.world = WorldOptionsFrom(options.dds);
   plan.timeout_s = options.dds.timeout_s;
   // A vendor, or a mixed fleet over the registry (the world on its first).
@@ -104,11 +105,12 @@ int Launch(const LaunchOptions& options, const StopToken& stop) {
 
 }  // namespace
 
-Command MakeLaunchCommand(CLI::App* parent) {
+Command MakeLaunchCommand(CLI::App* parent, const Context& context) {
   auto options = std::make_shared<LaunchOptions>();
   CLI::App* cmd = parent->add_subcommand(
       "launch", "Run the world and N drone_agent processes over DDS on this machine");
-  AddScenarioFlags(cmd, &options->scenario);
+  AddScenarioFlags(cmd, &options->scenario, context.algorithms);
+  options->algorithms = &context.algorithms;
   AddDdsRunFlags(cmd, &options->dds, true);
   cmd->add_option("--agents", options->agents, "number of agent processes (= --drones)");
   cmd->add_option("--agents-per-process", options->per_process,

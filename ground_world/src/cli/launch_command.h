@@ -10,7 +10,7 @@ namespace hexswarm::cli {
 // `ground_world launch`: the world (in this process) and N drone_agent
 // processes on this machine; prints what `ground_world run` prints; always
 // tears the agents down.
-Command MakeLaunchCommand(CLI::App* parent);
+Command MakeLaunchCommand(CLI::App* parent, const Context& context);
 
 }  // namespace hexswarm::cli
 

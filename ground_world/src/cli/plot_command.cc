@@ -11,7 +11,7 @@
 
 namespace hexswarm::cli {
 
-Command MakePlotCommand(CLI::App* parent) {
+Command MakePlotCommand(CLI::App* parent, const Context& /*context*/) {
   auto dir = std::make_shared<std::string>();
   CLI::App* cmd = parent->add_subcommand(
       "plot", "Draw a complete sweep's figures (PNG, SVG) and its claims report");

@@ -6,7 +6,7 @@
 
 namespace hexswarm::cli {
 
-Command MakePlotCommand(CLI::App* parent);
+Command MakePlotCommand(CLI::App* parent, const Context& context);
 
 }  // namespace hexswarm::cli
 

@@ -16,12 +16,13 @@ namespace {
 
 struct RunOptions {
   ScenarioFlags scenario;
+  const AlgorithmTable* algorithms = nullptr;  // the program's
   bool json = false;
   std::vector<std::string> render;  // map pictures, .png or .svg
 };
 
 int Run(const RunOptions& options, const StopToken& stop) {
-  const Scenario scenario = LoadFromFlags(options.scenario);
+  const Scenario scenario = LoadFromFlags(options.scenario, *options.algorithms);
   Simulation sim(scenario);  // validates the world before anything runs
   while (sim.StepOnce()) {
     if (stop.stopped()) throw InterruptedError("interrupted", stop.signal());
@@ -34,11 +35,12 @@ int Run(const RunOptions& options, const StopToken& stop) {
 
 }  // namespace
 
-Command MakeRunCommand(CLI::App* parent) {
+Command MakeRunCommand(CLI::App* parent, const Context& context) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* cmd = parent->add_subcommand(
       "run", "Run one in-process simulation (default: whrnn-src, 40x40 hex, 25 drones)");
-  AddScenarioFlags(cmd, &options->scenario);
+  AddScenarioFlags(cmd, &options->scenario, context.algorithms);
+  options->algorithms = &context.algorithms;
   cmd->add_flag("--json", options->json, "print the metrics as JSON");
   cmd->add_option("--render", options->render,
                   "draw the map of the run (obstacles, visit counts) to FILE.png or "

@@ -6,7 +6,7 @@
 
 namespace hexswarm::cli {
 
-Command MakeRunCommand(CLI::App* parent);
+Command MakeRunCommand(CLI::App* parent, const Context& context);
 
 }  // namespace hexswarm::cli
 

@@ -20,6 +20,7 @@ struct SweepCommandOptions {
   bool no_plots = false;
   bool quiet = false;
   bool plan = false;
+  const AlgorithmTable* algorithms = nullptr;  // the program's
 };
 
 // --plan: the runs of each cell of the shard, as CSV, without running them.
@@ -56,7 +57,7 @@ void ParseShard(const std::string& text, int* index, int* count) {
 }
 
 int RunSweepCommand(const SweepCommandOptions& o, const StopToken& stop) {
-  const sweep::SweepPlan plan(sweep::GetPreset(o.preset));
+  const sweep::SweepPlan plan(sweep::GetPreset(o.preset, *o.algorithms));
   sweep::SweepOptions options;
   options.out_dir = o.out.empty() ? "sweep-" + o.preset : o.out;
   options.jobs = o.jobs;
@@ -97,8 +98,9 @@ int RunSweepCommand(const SweepCommandOptions& o, const StopToken& stop) {
 
 }  // namespace
 
-Command MakeSweepCommand(CLI::App* parent) {
+Command MakeSweepCommand(CLI::App* parent, const Context& context) {
   auto o = std::make_shared<SweepCommandOptions>();
+  o->algorithms = &context.algorithms;
   CLI::App* cmd = parent->add_subcommand(
       "sweep", "Grid search and held-out evaluation of the paper's Table 1 (Figs. 7-9)");
   cmd->add_option("--preset", o->preset, "tiny, quick, reduced, paper or full")

@@ -6,7 +6,7 @@
 
 namespace hexswarm::cli {
 
-Command MakeSweepCommand(CLI::App* parent);
+Command MakeSweepCommand(CLI::App* parent, const Context& context);
 
 }  // namespace hexswarm::cli
 

@@ -22,6 +22,7 @@ struct MergeOptions {
   std::string out;
   std::vector<std::string> shards;
   bool no_plots = false;
+  const AlgorithmTable* algorithms = nullptr;  // the program's
 };
 
 int Merge(const MergeOptions& o) {
@@ -51,7 +52,7 @@ int Merge(const MergeOptions& o) {
     throw Error("have " + std::to_string(indexes.size()) + " of " + std::to_string(count) +
                 " shards");
   }
-  const sweep::SweepPlan plan(sweep::GetPreset(preset));
+  const sweep::SweepPlan plan(sweep::GetPreset(preset, *o.algorithms));
   std::vector<int> cells(static_cast<std::size_t>(plan.num_cells()));
   std::iota(cells.begin(), cells.end(), 0);
   const auto missing = sweep::MissingRuns(plan, cells, rows);
@@ -75,8 +76,9 @@ int Merge(const MergeOptions& o) {
 
 }  // namespace
 
-Command MakeSweepMergeCommand(CLI::App* parent) {
+Command MakeSweepMergeCommand(CLI::App* parent, const Context& context) {
   auto o = std::make_shared<MergeOptions>();
+  o->algorithms = &context.algorithms;
   CLI::App* cmd = parent->add_subcommand(
       "sweep-merge", "Combine the shard directories of a sweep (all N of them)");
   cmd->add_option("--out", o->out, "output directory")->required();

@@ -7,7 +7,7 @@
 
 namespace hexswarm::cli {
 
-Command MakeSweepMergeCommand(CLI::App* parent);
+Command MakeSweepMergeCommand(CLI::App* parent, const Context& context);
 
 }  // namespace hexswarm::cli
 

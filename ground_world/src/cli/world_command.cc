@@ -15,13 +15,14 @@ namespace {
 
 struct WorldOptions {
   ScenarioFlags scenario;
+  const AlgorithmTable* algorithms = nullptr;  // the program's
   DdsRunFlags dds;
   std::string checkpoint;
   bool resume = false;
 };
 
 int RunWorld(const WorldOptions& options, const StopToken& stop) {
-  const Scenario scenario = LoadFromFlags(options.scenario);
+  const Scenario scenario = LoadFromFlags(options.scenario, *options.algorithms);
   WorldNodeOptions world_options = WorldOptionsFrom(options.dds);
   world_options.checkpoint_file = options.checkpoint;
   world_options.resume = options.resume;
@@ -43,11 +44,12 @@ int RunWorld(const WorldOptions& options, const StopToken& stop) {
 
 }  // namespace
 
-Command MakeWorldCommand(CLI::App* parent) {
+Command MakeWorldCommand(CLI::App* parent, const Context& context) {
   auto options = std::make_shared<WorldOptions>();
   CLI::App* cmd = parent->add_subcommand(
       "world", "Run the world of a run as a DDS participant (agents: drone_agent)");
-  AddScenarioFlags(cmd, &options->scenario);
+  AddScenarioFlags(cmd, &options->scenario, context.algorithms);
+  options->algorithms = &context.algorithms;
   AddDdsRunFlags(cmd, &options->dds, false);
   cmd->add_option("--checkpoint", options->checkpoint,
                   "write the run's state to FILE after every step");

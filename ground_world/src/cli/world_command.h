@@ -9,7 +9,7 @@ namespace hexswarm::cli {
 
 // `ground_world world`: the world of a run as a DDS participant, for agents
 // started elsewhere (drone_agent with the same scenario, mode and naming).
-Command MakeWorldCommand(CLI::App* parent);
+Command MakeWorldCommand(CLI::App* parent, const Context& context);
 
 }  // namespace hexswarm::cli
 

@@ -150,14 +150,14 @@ Scenario SweepPlan::MakeScenario(const RunSpec& run) const {
     o.emplace_back("mtbf", Num(preset_.mtbf));
     o.emplace_back("mttr", Num(preset_.mttr));
   }
-  return LoadScenarioFromText("", o);
+  return LoadScenarioFromText("", o, preset_.algorithms);
 }
 
 double SweepPlan::EstimatedCost(int c) const {
   const CellSpec& cell = this->cell(c);
   const double area = static_cast<double>(cell.width) * cell.height;
-  const double per_run = area * (1.0 + cell.drones / 25.0) *
-                         (cell.algorithm == Algorithm::kPso ? 3.0 : 1.0);
+  const double per_run =
+      area * (1.0 + cell.drones / 25.0) * cell.algorithm.spec().relative_cost;
   return per_run * RunsOfCell(c);
 }
 

@@ -7,13 +7,6 @@
 namespace hexswarm::sweep {
 namespace {
 
-const std::vector<Algorithm>& AllAlgorithms() {
-  static const auto* all = new std::vector<Algorithm>{
-      Algorithm::kPso, Algorithm::kQrnn, Algorithm::kQrnnSrc, Algorithm::kHrnnSrc,
-      Algorithm::kWhrnnSrc};
-  return *all;
-}
-
 std::vector<std::uint64_t> Seeds(std::uint64_t first, int count) {
   std::vector<std::uint64_t> s;
   for (int i = 0; i < count; ++i) s.push_back(first + static_cast<std::uint64_t>(i));
@@ -24,16 +17,21 @@ std::vector<std::uint64_t> Seeds(std::uint64_t first, int count) {
 // studies on it.
 void AddDroneStudy(int side, const std::vector<int>& drones, SweepPreset* p) {
   for (int d : drones) {
-    for (Algorithm a : AllAlgorithms()) {
+    for (Algorithm a : p->algorithms.rows()) {
       CellSpec c;
       c.algorithm = a;
       c.drones = d;
       c.width = c.height = side;
       c.mtbf_study = true;
-      c.subarea_study = a == Algorithm::kQrnnSrc || a == Algorithm::kHrnnSrc;
+      c.subarea_study = a.spec().subarea_study;
       p->cells.push_back(c);
     }
   }
+}
+
+// The grid-size study's algorithms: the baseline and the paper's best.
+std::vector<Algorithm> GridStudyAlgorithms(const SweepPreset& p) {
+  return {p.algorithms.Find("pso"), p.algorithms.Find("whrnn-src")};
 }
 
 // The grid-size study (Fig. 8): the given algorithms at one drone count.
@@ -55,8 +53,9 @@ ParamGrid PaperGrid() {
   return {{4, 5, 8, 10}, {5, 10, 15, 20}, {2, 4, 6, 8, 10}, {5, 10, 20, 40}};
 }
 
-SweepPreset Tiny() {
+SweepPreset Tiny(const AlgorithmTable& algorithms) {
   SweepPreset p;
+  p.algorithms = algorithms;
   p.name = "tiny";
   p.grid = {{4}, {5}, {2, 6}, {10}};
   AddDroneStudy(16, {4, 8}, &p);
@@ -65,23 +64,25 @@ SweepPreset Tiny() {
   return p;
 }
 
-SweepPreset Quick() {
+SweepPreset Quick(const AlgorithmTable& algorithms) {
   SweepPreset p;
+  p.algorithms = algorithms;
   p.name = "quick";
   p.grid = {{5, 8}, {5, 15}, {2, 6, 10}, {10, 20}};
   AddDroneStudy(40, {10, 50}, &p);
-  AddGridStudy({60}, 50, {Algorithm::kPso, Algorithm::kWhrnnSrc}, &p);
+  AddGridStudy({60}, 50, GridStudyAlgorithms(p), &p);
   p.selection_seeds = Seeds(1, 3);
   p.heldout_seeds = Seeds(1001, 8);
   return p;
 }
 
-SweepPreset Paper() {
+SweepPreset Paper(const AlgorithmTable& algorithms) {
   SweepPreset p;
+  p.algorithms = algorithms;
   p.name = "paper";
   p.grid = PaperGrid();
   AddDroneStudy(40, {5, 10, 25, 50, 100, 150, 200}, &p);
-  AddGridStudy({60, 80, 100}, 50, {Algorithm::kPso, Algorithm::kWhrnnSrc}, &p);
+  AddGridStudy({60, 80, 100}, 50, GridStudyAlgorithms(p), &p);
   p.selection_seeds = Seeds(1, 5);
   p.heldout_seeds = Seeds(1001, 20);
   return p;
@@ -90,8 +91,8 @@ SweepPreset Paper() {
 // The paper's design (every drone count on 40x40, the grid study at 50
 // drones, 20 held-out environments) on a coarser parameter grid and 3
 // selection environments (its wall time here: docs/PERFORMANCE.md, "Sweep").
-SweepPreset Reduced() {
-  SweepPreset p = Paper();
+SweepPreset Reduced(const AlgorithmTable& algorithms) {
+  SweepPreset p = Paper(algorithms);
   p.name = "reduced";
   p.grid = {{4, 5, 8, 10}, {5, 10, 20}, {2, 6, 10}, {5, 20}};
   p.selection_seeds = Seeds(1, 3);
@@ -100,14 +101,14 @@ SweepPreset Reduced() {
 
 // Every (algorithm, drones, grid) of Table 1. Not run here: see
 // docs/PERFORMANCE.md for its estimated cost.
-SweepPreset Full() {
-  SweepPreset p = Paper();
+SweepPreset Full(const AlgorithmTable& algorithms) {
+  SweepPreset p = Paper(algorithms);
   p.name = "full";
   p.cells.clear();
   AddDroneStudy(40, {5, 10, 25, 50, 100, 150, 200}, &p);
   for (int side : {60, 80, 100}) {
     for (int d : {5, 10, 25, 50, 100, 150, 200}) {
-      AddGridStudy({side}, d, AllAlgorithms(), &p);
+      AddGridStudy({side}, d, p.algorithms.rows(), &p);
     }
   }
   return p;
@@ -121,10 +122,6 @@ std::string Num(double v) {
 
 }  // namespace
 
-bool UsesRadius(Algorithm a) { return a != Algorithm::kQrnn; }
-bool UsesAlpha(Algorithm a) { return a != Algorithm::kPso; }
-bool UsesBeta(Algorithm a) { return a == Algorithm::kWhrnnSrc; }
-
 std::vector<ParamSet> ParamSetsFor(Algorithm a, const ParamGrid& grid) {
   const auto opt = [](bool used, const std::vector<double>& v) {
     std::vector<std::optional<double>> out;
@@ -132,11 +129,12 @@ std::vector<ParamSet> ParamSetsFor(Algorithm a, const ParamGrid& grid) {
     for (double x : v) out.emplace_back(x);
     return out;
   };
+  const ParamsRead& reads = a.spec().reads;
   std::vector<ParamSet> sets;
   for (int k : grid.subareas) {
-    for (const auto& r : opt(UsesRadius(a), grid.radii)) {
-      for (const auto& al : opt(UsesAlpha(a), grid.alphas)) {
-        for (const auto& b : opt(UsesBeta(a), grid.betas)) {
+    for (const auto& r : opt(reads.radius, grid.radii)) {
+      for (const auto& al : opt(reads.alpha, grid.alphas)) {
+        for (const auto& b : opt(reads.beta, grid.betas)) {
           sets.push_back({k, r, al, b});
         }
       }
@@ -145,12 +143,12 @@ std::vector<ParamSet> ParamSetsFor(Algorithm a, const ParamGrid& grid) {
   return sets;
 }
 
-SweepPreset GetPreset(const std::string& name) {
-  if (name == "tiny") return Tiny();
-  if (name == "quick") return Quick();
-  if (name == "paper") return Paper();
-  if (name == "reduced") return Reduced();
-  if (name == "full") return Full();
+SweepPreset GetPreset(const std::string& name, const AlgorithmTable& algorithms) {
+  if (name == "tiny") return Tiny(algorithms);
+  if (name == "quick") return Quick(algorithms);
+  if (name == "paper") return Paper(algorithms);
+  if (name == "reduced") return Reduced(algorithms);
+  if (name == "full") return Full(algorithms);
   throw ConfigError("preset", "'" + name + "'", "tiny, quick, reduced, paper or full");
 }
 

@@ -6,15 +6,15 @@
 #include <string>
 #include <vector>
 
+#include "hexswarm/core/algorithm.h"
 #include "hexswarm/core/grid.h"
 
 namespace hexswarm {
 
-enum class Algorithm { kPso, kQrnn, kQrnnSrc, kHrnnSrc, kWhrnnSrc };
-
-// "pso", "qrnn", "qrnn-src", "hrnn-src", "whrnn-src".
+// The row's name: "pso", "qrnn", "qrnn-src", "hrnn-src", "whrnn-src", ...
 std::string ToString(Algorithm a);
-// Throws ConfigError("algorithm", name, <the names>) for an unknown name.
+// A built-in algorithm by name; throws ConfigError("algorithm", name, <the
+// names>) for an unknown name.
 Algorithm ParseAlgorithm(const std::string& name);
 std::vector<std::string> AlgorithmNames();
 
@@ -45,12 +45,11 @@ struct AgentParams {
   PsoParams pso;
 };
 
-// The grid an algorithm runs on unless told otherwise: square for pso, qrnn
-// and qrnn-src; hex for hrnn-src and whrnn-src.
+// The grid an algorithm runs on unless told otherwise (its row's).
 GridKind DefaultGrid(Algorithm a);
 
 // Sets map_sharing, silent_while_exploring, weighted, endgame_bidding and
-// decision_delay to what the algorithm defines.
+// decision_delay to what the algorithm's row defines.
 void ApplyAlgorithmDefaults(AgentParams* p);
 
 }  // namespace hexswarm

@@ -11,11 +11,12 @@
 #include <vector>
 
 #include "hexswarm/core/agent_params.h"
+#include "hexswarm/core/algorithm.h"
 
 namespace hexswarm::sweep {
 
 // The values searched. An algorithm only multiplies its runs by the
-// parameters it uses (see UsesRadius, UsesAlpha, UsesBeta).
+// parameters its row reads (AlgorithmSpec::reads).
 struct ParamGrid {
   std::vector<int> subareas;
   std::vector<double> radii;
@@ -35,6 +36,7 @@ struct CellSpec {
 
 struct SweepPreset {
   std::string name;
+  AlgorithmTable algorithms;  // the table its cells' algorithms come from
   ParamGrid grid;
   std::vector<CellSpec> cells;
   std::vector<std::uint64_t> selection_seeds;
@@ -52,15 +54,14 @@ struct ParamSet {
   std::optional<double> beta;
 };
 
-bool UsesRadius(Algorithm a);  // all but qrnn (no map sharing)
-bool UsesAlpha(Algorithm a);   // the RNN family
-bool UsesBeta(Algorithm a);    // whrnn-src only
-
 // The grid points an algorithm searches, in a fixed order (index = param id).
 std::vector<ParamSet> ParamSetsFor(Algorithm a, const ParamGrid& grid);
 
-// "tiny", "quick", "reduced", "paper", "full". Throws ConfigError("preset", ...).
-SweepPreset GetPreset(const std::string& name);
+// "tiny", "quick", "reduced", "paper", "full": the drone studies run every
+// algorithm of `algorithms`, the grid studies pso and whrnn-src. Throws
+// ConfigError("preset", ...).
+SweepPreset GetPreset(const std::string& name,
+                      const AlgorithmTable& algorithms = BuiltinAlgorithms());
 std::vector<std::string> PresetNames();
 
 // "whrnn-src/d50/40x40".

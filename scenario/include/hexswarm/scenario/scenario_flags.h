@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "hexswarm/core/algorithm.h"
 #include "hexswarm/scenario/scenario.h"
 
 namespace hexswarm {
@@ -20,9 +21,12 @@ struct ScenarioFlags {
   std::vector<std::string> sets;              // --set key=value
 };
 
-void AddScenarioFlags(CLI::App* cmd, ScenarioFlags* flags);
+// --algorithm's help lists `algorithms`.
+void AddScenarioFlags(CLI::App* cmd, ScenarioFlags* flags,
+                      const AlgorithmTable& algorithms = BuiltinAlgorithms());
 // Throws ConfigError.
-Scenario LoadFromFlags(const ScenarioFlags& flags);
+Scenario LoadFromFlags(const ScenarioFlags& flags,
+                       const AlgorithmTable& algorithms = BuiltinAlgorithms());
 
 }  // namespace hexswarm
 

@@ -15,17 +15,20 @@
 #include <utility>
 #include <vector>
 
+#include "hexswarm/core/algorithm.h"
 #include "hexswarm/scenario/scenario.h"
 
 namespace hexswarm {
 
 using Overrides = std::vector<std::pair<std::string, std::string>>;
 
-// yaml_path may be empty (no file). Throws ConfigError.
-Scenario LoadScenario(const std::string& yaml_path, const Overrides& overrides);
+// yaml_path may be empty (no file). The algorithm is one of `algorithms`
+// (hexswarm/core/algorithm.h). Throws ConfigError.
+Scenario LoadScenario(const std::string& yaml_path, const Overrides& overrides,
+                      const AlgorithmTable& algorithms = BuiltinAlgorithms());
 // The same from YAML text (tests, and scenario files embedded elsewhere).
-Scenario LoadScenarioFromText(const std::string& yaml_text,
-                              const Overrides& overrides);
+Scenario LoadScenarioFromText(const std::string& yaml_text, const Overrides& overrides,
+                              const AlgorithmTable& algorithms = BuiltinAlgorithms());
 
 // The scenario as key -> value text, in the loader's own keys (echoed in the
 // metrics; loading it back gives the same scenario).

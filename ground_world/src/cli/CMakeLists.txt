@@ -1,0 +1,21 @@
+# The ground_world commands, one file each, as a library: the executable is
+# main.cc around it, and a test may link it with an algorithm table of its own
+# (ground_world_main.h).
+add_library(hexswarm_ground_world_cli
+  ground_world_main.cc
+  run_command.cc
+  world_command.cc
+  launch_command.cc
+  dds_run_flags.cc
+  sweep_command.cc
+  sweep_merge_command.cc
+  plot_command.cc
+  drill_command.cc
+)
+add_library(hexswarm::ground_world_cli ALIAS hexswarm_ground_world_cli)
+target_include_directories(hexswarm_ground_world_cli PUBLIC
+  $<BUILD_INTERFACE:${HEXSWARM_GROUND_WORLD_INCLUDE}>)
+target_link_libraries(hexswarm_ground_world_cli
+  PUBLIC hexswarm::core
+  PRIVATE hexswarm::sim hexswarm::scenario_flags hexswarm::app hexswarm::dds_world
+    hexswarm::transport_dds hexswarm::sweep hexswarm::drill CLI11::CLI11 hexswarm::warnings)
