@@ -43,7 +43,10 @@ TEST(WorldCheckpointTest, RestoresTheRunExactly) {
 
 TEST(WorldCheckpointTest, RefusesBadFilesAndOtherScenarios) {
   EXPECT_THROW(ParseCheckpoint("not a checkpoint\n"), ConfigError);
-  EXPECT_THROW(ParseCheckpoint("hexswarm-world-checkpoint 1\nstep 3\n"), ConfigError);  // keys missing
+  EXPECT_THROW(ParseCheckpoint("hexswarm-world-checkpoint 1\nstep 3\n"), ConfigError);  // not JSON
+  EXPECT_THROW(ParseCheckpoint(R"({"format": "hexswarm-world-checkpoint", "version": 1, "step": 3})"),
+               ConfigError);  // keys missing
+  EXPECT_THROW(ParseCheckpoint(R"({"format": "other", "version": 1})"), ConfigError);
   const Grid grid(GridSpec{GridKind::kSquare, 10, 10, 5});
   const World world(grid, 0.0, 7);
   WorldRun run(world, world.PlaceDrones(3, 7));

@@ -4,6 +4,9 @@
 add_library(hexswarm_drill
   drill_spec.cc
   rtps_ports.cc
+  fault_kinds.cc
+  network_faults.cc
+  process_faults.cc
   fault_commands.cc
   host_tool.cc
   probe_analysis.cc
@@ -16,7 +19,7 @@ target_include_directories(hexswarm_drill PUBLIC
   $<BUILD_INTERFACE:${HEXSWARM_GROUND_WORLD_INCLUDE}>)
 target_link_libraries(hexswarm_drill
   PUBLIC hexswarm::core hexswarm::app nlohmann_json::nlohmann_json
-  PRIVATE hexswarm::vendor_registry
+  PRIVATE hexswarm::vendor_registry hexswarm::world
     hexswarm::qos yaml-cpp fmt::fmt hexswarm::warnings)
 
 add_executable(hexswarm_drill_probe probe_main.cc)

@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 
+#include "fault_kinds.h"
 #include "hexswarm/drill/fault_commands.h"
 #include "hexswarm/transport/qos_loader.h"
 #include "hexswarm/transport/vendor_registry.h"
@@ -38,7 +40,7 @@ struct BurstyState {
   double next_switch_s = 0;
 };
 
-class Runner {
+class Runner final : public FaultActions {
  public:
   Runner(const DrillSpec& spec, const DrillOptions& options, const StopToken& stop,
          DrillResult* result)
@@ -47,6 +49,7 @@ class Runner {
         stop_(stop),
         result_(result),
         tool_(options.host_tool, options.run, options.work_dir),
+        agent_hosts_(spec.AgentHosts()),
         rng_(options.seed) {
     ids_ = LoadQosProfiles(options.qos_file).domains;
     for (int d : {ids_.short_range, ids_.long_range, ids_.control}) DomainPorts(d);  // < 101
@@ -74,22 +77,32 @@ class Runner {
   }
 
   void Play() {
+    BringUp();
+    if (!PlayTimeline(Timeline())) return;
+    StopWorkload();
+    result_->completed = true;
+  }
+
+  // The hosts up, then the workload: probes on every agent host, for loss
+  // and recovery figures, and with the swarm workload the world and agents.
+  void BringUp() {
     std::vector<std::string> hosts = {"world"};
     for (const auto& a : spec_.AgentHosts()) hosts.push_back(a);
     mkdir((options_.work_dir + "/out").c_str(), 0755);
     hosts_up_ = true;
     tool_.Up(hosts, options_.discovery);
-
     epoch_ms_ = WallMs();
-    // Probes on every agent host, for loss and recovery figures, and with
-    // the swarm workload the world and the agents.
     if (Swarm()) {
       RunBaseline();
       StartWorld();
       for (int i = 0; i < spec_.agents; ++i) StartAgent(i);
     }
     for (int i = 0; i < spec_.agents; ++i) StartProbe(i);
+  }
 
+  // Every fault's result, and its apply and undo events in time order
+  // (an undo before an apply at the same time).
+  std::vector<Event> Timeline() {
     std::vector<Event> events;
     for (std::size_t i = 0; i < spec_.faults.size(); ++i) {
       const auto& f = spec_.faults[i];
@@ -107,7 +120,11 @@ class Runner {
     std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) {
       return a.t < b.t || (a.t == b.t && a.undo && !b.undo);
     });
+    return events;
+  }
 
+  // Until the drill's end (or the world's, with a swarm); false if stopped.
+  bool PlayTimeline(const std::vector<Event>& events) {
     std::size_t next = 0;
     for (;;) {
       double t = spec_.duration_s;
@@ -115,12 +132,12 @@ class Runner {
       for (const auto& b : bursty_) t = std::min(t, b.next_switch_s);
       // The swarm ends when the world does (full coverage or step limit).
       if (Swarm()) t = std::min(t, Now() + 0.2);
-      if (!WaitUntil(t)) return;
-      if (t >= spec_.duration_s) break;
+      if (!WaitUntil(t)) return false;
+      if (t >= spec_.duration_s) return true;
       if (Swarm() && pids_["world"] > 0 && process::WaitFor(pids_["world"], std::chrono::milliseconds(0))) {
         pids_["world"] = 0;
         world_ended_ = true;
-        break;
+        return true;
       }
       while (next < events.size() && events[next].t <= Now()) {
         const Event e = events[next++];
@@ -132,10 +149,13 @@ class Runner {
       }
       SwitchBursty();
     }
-    // The probes stop publishing at the end and drain for 1 s; the world
-    // stops at its --timeout (the drill's end), the agents when it has.
-    // One deadline for all of the end (not one per process), so that the
-    // whole drill stays bounded: duration + 30 s + 20 s.
+  }
+
+  // The probes stop publishing at the end and drain for 1 s; the world
+  // stops at its --timeout (the drill's end), the agents when it has.
+  // One deadline for all of the end (not one per process), so that the
+  // whole drill stays bounded: duration + 30 s + 20 s.
+  void StopWorkload() {
     const auto end_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
     auto left = [&] {
       const auto now = std::chrono::steady_clock::now();
@@ -167,16 +187,17 @@ class Runner {
         }
         pid = 0;
         if (Swarm() && pids == &probe_pids_) continue;
-        if (!status || status->ExitCode() != 0) {
-          const std::string why =
-              status ? "exited with status " + std::to_string(status->ExitCode()) : "did not stop";
-          if (!result_->error.empty()) result_->error += "; ";
-          result_->error += "the " + std::string(Swarm() ? "agent" : "probe") + " on " + host + " " + why +
-                            " (see " + options_.work_dir + "/" + host + (Swarm() ? "" : ".probe") + ".log)";
-        }
+        if (!status || status->ExitCode() != 0) ReportEnd(host, status);
       }
     }
-    result_->completed = true;
+  }
+
+  void ReportEnd(const std::string& host, const std::optional<process::Status>& status) {
+    const std::string why =
+        status ? "exited with status " + std::to_string(status->ExitCode()) : "did not stop";
+    if (!result_->error.empty()) result_->error += "; ";
+    result_->error += "the " + std::string(Swarm() ? "agent" : "probe") + " on " + host + " " + why +
+                      " (see " + options_.work_dir + "/" + host + (Swarm() ? "" : ".probe") + ".log)";
   }
 
   bool Swarm() const { return spec_.workload == "swarm"; }
@@ -205,7 +226,7 @@ class Runner {
     result_->baseline_json = text.str();
   }
 
-  void StartWorld() {
+  void StartWorld() override {
     const int incarnation = incarnations_["world"]++;
     const int rate = std::max(1, 1000 / spec_.tick_ms);
     std::vector<std::string> argv = {
@@ -213,7 +234,7 @@ class Runner {
         "--rate", std::to_string(rate), "--qos-dir", tool_.QosDir("world"), "--json",
         "--timeout", std::to_string(static_cast<int>(spec_.duration_s - Now()) + 1),
         // Every step's state, so that a restarted world resumes the run.
-        "--checkpoint", options_.work_dir + "/world.checkpoint", "--resume"};
+        "--checkpoint", CheckpointPath(), "--resume"};
     for (const auto& a : ScenarioArgs()) argv.push_back(a);
     world_out_ = options_.work_dir + "/world." + std::to_string(incarnation) + ".json";
     pids_["world"] = tool_.Start("world", argv, options_.work_dir + "/world.log", world_out_);
@@ -255,7 +276,7 @@ class Runner {
     probe_pids_[host] = tool_.Start(host, argv, options_.work_dir + "/" + host + ".probe.log");
   }
 
-  void RunAll(const std::vector<HostCommand>& commands) {
+  void RunOnHosts(const std::vector<HostCommand>& commands) override {
     for (const auto& c : commands) {
       const int rc = tool_.InNetns(c);
       if (rc != 0) {
@@ -268,67 +289,48 @@ class Runner {
   double Exponential(double mean) { return std::exponential_distribution<double>(1.0 / mean)(rng_); }
 
   void Apply(int index) {
+    result_->faults[index].applied = true;
     const Fault& f = spec_.faults[index];
-    FaultResult& fr = result_->faults[index];
-    fr.applied = true;
-    if (f.kind == FaultKind::kKill) {
-      for (const auto& h : f.hosts) {
-        tool_.Kill(h);
-        for (auto* pids : {&pids_, &probe_pids_}) {
-          pid_t& pid = (*pids)[h];
-          if (pid <= 0) continue;
-          if (!process::WaitFor(pid, std::chrono::seconds(5))) process::Kill(pid);
-          pid = 0;
-        }
-      }
-      return;
-    }
-    if (f.kind == FaultKind::kRestartWorld) {
-      // kill -9; at `until` it starts again from its last checkpoint.
-      tool_.Kill("world");
-      if (pids_["world"] > 0) {
-        if (!process::WaitFor(pids_["world"], std::chrono::seconds(5))) process::Kill(pids_["world"]);
-        pids_["world"] = 0;
-      }
-      return;
-    }
-    active_.push_back(index);
-    RunAll(ApplyCommands(f, index, tool_.Hosts(), spec_.AgentHosts(), ids_));
-    if (f.kind == FaultKind::kBurstyLoss) {
-      for (const auto& h : AffectedHosts(f, spec_.AgentHosts())) {
-        bursty_.push_back({index, h, false, Now() + Exponential(f.mean_good_s)});
-      }
-    }
+    HandlerFor(f.kind).apply(*this, f, index);
   }
 
   void Undo(int index) {
-    const Fault& f = spec_.faults[index];
-    FaultResult& fr = result_->faults[index];
-    fr.healed = true;
+    result_->faults[index].healed = true;
     heal_ms_[index] = WallMs() - epoch_ms_;
-    if (f.kind == FaultKind::kRestartWorld) {
-      std::ifstream checkpoint(options_.work_dir + "/world.checkpoint");
-      std::string magic, key;
-      std::int64_t step = 0;
-      if (std::getline(checkpoint, magic) && checkpoint >> key >> step && key == "step") {
-        fr.resumed_from_step = step;
-      }
-      StartWorld();
-      return;
+    const Fault& f = spec_.faults[index];
+    HandlerFor(f.kind).undo(*this, f, index);
+  }
+
+  // FaultActions, for the fault handlers (fault_kinds.h).
+  FaultSite Site() const override { return {tool_.Hosts(), agent_hosts_, ids_}; }
+  void SetActive(int index, bool active) override {
+    active_.erase(std::remove(active_.begin(), active_.end(), index), active_.end());
+    if (active) active_.push_back(index);
+  }
+  void KillHost(const std::string& host) override {
+    tool_.Kill(host);
+    for (auto* pids : {&pids_, &probe_pids_}) {
+      const auto it = pids->find(host);
+      if (it == pids->end() || it->second <= 0) continue;
+      if (!process::WaitFor(it->second, std::chrono::seconds(5))) process::Kill(it->second);
+      it->second = 0;
     }
-    if (f.kind == FaultKind::kKill) {
-      for (const auto& h : f.hosts) {
-        if (Swarm()) StartAgent(std::stoi(h.substr(1)));
-        StartProbe(std::stoi(h.substr(1)));
-      }
-      return;
-    }
+  }
+  void RestartAgentHost(const std::string& host) override {
+    if (Swarm()) StartAgent(std::stoi(host.substr(1)));
+    StartProbe(std::stoi(host.substr(1)));
+  }
+  void StartBursty(int index, const std::vector<std::string>& hosts) override {
+    const Fault& f = spec_.faults[index];
+    for (const auto& h : hosts) bursty_.push_back({index, h, false, Now() + Exponential(f.mean_good_s)});
+  }
+  void StopBursty(int index) override {
     bursty_.erase(std::remove_if(bursty_.begin(), bursty_.end(),
                                  [&](const BurstyState& b) { return b.fault == index; }),
                   bursty_.end());
-    active_.erase(std::remove(active_.begin(), active_.end(), index), active_.end());
-    RunAll(UndoCommands(f, index, tool_.Hosts(), spec_.AgentHosts()));
   }
+  FaultResult& Result(int index) override { return result_->faults[index]; }
+  std::string CheckpointPath() const override { return options_.work_dir + "/world.checkpoint"; }
 
   void SwitchBursty() {
     for (auto& b : bursty_) {
@@ -336,7 +338,7 @@ class Runner {
       const Fault& f = spec_.faults[b.fault];
       b.bad = !b.bad;
       b.next_switch_s = Now() + Exponential(b.bad ? f.mean_bad_s : f.mean_good_s);
-      RunAll({BurstyStateCommand(f, b.fault, b.host, b.bad, ids_)});
+      RunOnHosts({BurstyStateCommand(f, b.fault, b.host, b.bad, ids_)});
     }
   }
 
@@ -397,6 +399,7 @@ class Runner {
   const StopToken& stop_;
   DrillResult* result_;
   HostTool tool_;
+  std::vector<std::string> agent_hosts_;
   DomainIds ids_;
   std::mt19937_64 rng_;
   bool hosts_up_ = false;

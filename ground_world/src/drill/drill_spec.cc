@@ -7,6 +7,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "fault_kinds.h"
+
 namespace hexswarm::drill {
 namespace {
 
@@ -16,15 +18,6 @@ const char* const kNetemFaults[] = {"delay", "jitter", "reorder", "reordering",
 
 std::string Where(std::size_t index, const std::string& key) {
   return "faults[" + std::to_string(index) + "]." + key;
-}
-
-template <typename T>
-T Get(const YAML::Node& node, const std::string& key, const std::string& what) {
-  try {
-    return node.as<T>();
-  } catch (const YAML::Exception&) {
-    throw ConfigError(key, "'" + YAML::Dump(node) + "'", what);
-  }
 }
 
 void CheckKeys(const YAML::Node& node, const std::string& where,
@@ -39,20 +32,13 @@ void CheckKeys(const YAML::Node& node, const std::string& where,
   }
 }
 
-DomainName ParseDomain(const std::string& text, const std::string& key) {
-  if (text == "short_range") return DomainName::kShortRange;
-  if (text == "long_range") return DomainName::kLongRange;
-  if (text == "control") return DomainName::kControl;
-  throw ConfigError(key, "'" + text + "'", "short_range, long_range, control");
-}
-
 std::vector<std::string> HostList(const YAML::Node& node, const std::string& key) {
   if (node.IsScalar()) {
     const auto text = node.as<std::string>();
     if (text == "agents") return {};
     return {text};
   }
-  return Get<std::vector<std::string>>(node, key, "a host name or a list of them");
+  return YamlAs<std::vector<std::string>>(node, key, "a host name or a list of them");
 }
 
 double Seconds(const YAML::Node& entry, const std::string& base, int tick_ms,
@@ -62,23 +48,18 @@ double Seconds(const YAML::Node& entry, const std::string& base, int tick_ms,
   if (s && step) {
     throw ConfigError(Where(index, base + "_s"), "(and " + base + "_step)", "one of them");
   }
-  if (s) return Get<double>(s, Where(index, base + "_s"), "seconds, a number >= 0");
+  if (s) return YamlAs<double>(s, Where(index, base + "_s"), "seconds, a number >= 0");
   if (step) {
-    return Get<int>(step, Where(index, base + "_step"), "a step, an integer >= 0") *
+    return YamlAs<int>(step, Where(index, base + "_step"), "a step, an integer >= 0") *
            tick_ms / 1000.0;
   }
   return fallback;
 }
 
-Fault ParseFault(const YAML::Node& entry, std::size_t index, int tick_ms) {
-  if (!entry.IsMap()) {
-    throw ConfigError("faults[" + std::to_string(index) + "]", "(not a map)",
-                      "a map with one fault and at_s/at_step, until_s/until_step");
-  }
-  const std::set<std::string> faults = {"partition", "loss", "bursty_loss", "rate",
-                                        "cut_domain", "kill", "restart_world"};
+// The one fault an entry names (its key), refusing what needs netem.
+const FaultHandler& FaultOf(const YAML::Node& entry, std::size_t index) {
   const std::set<std::string> timing = {"at_s", "at_step", "until_s", "until_step"};
-  std::string name;
+  const FaultHandler* found = nullptr;
   for (const auto& item : entry) {
     const auto key = item.first.as<std::string>();
     for (const char* netem : kNetemFaults) {
@@ -91,97 +72,39 @@ Fault ParseFault(const YAML::Node& entry, std::size_t index, int tick_ms) {
       }
     }
     if (timing.count(key) != 0) continue;
-    if (faults.count(key) == 0) {
+    const FaultHandler* handler = HandlerNamed(key);
+    if (handler == nullptr) {
+      std::set<std::string> names;
+      for (const FaultHandler& h : FaultHandlers()) names.insert(h.name);
       std::string list;
-      for (const auto& f : faults) list += (list.empty() ? "" : ", ") + f;
+      for (const auto& f : names) list += (list.empty() ? "" : ", ") + f;
       throw ConfigError(Where(index, key), "(unknown fault)", list);
     }
-    if (!name.empty()) throw ConfigError(Where(index, key), "(second fault)", "one fault per entry");
-    name = key;
+    if (found != nullptr) throw ConfigError(Where(index, key), "(second fault)", "one fault per entry");
+    found = handler;
   }
-  if (name.empty()) throw ConfigError("faults[" + std::to_string(index) + "]", "(no fault)", "one fault");
+  if (found == nullptr) throw ConfigError("faults[" + std::to_string(index) + "]", "(no fault)", "one fault");
+  return *found;
+}
 
+// Timing and hosts here; the kind's arguments by its handler (fault_kinds.h).
+Fault ParseFault(const YAML::Node& entry, std::size_t index, int tick_ms) {
+  if (!entry.IsMap()) {
+    throw ConfigError("faults[" + std::to_string(index) + "]", "(not a map)",
+                      "a map with one fault and at_s/at_step, until_s/until_step");
+  }
+  const FaultHandler& handler = FaultOf(entry, index);
   Fault fault;
+  fault.kind = handler.kind;
   fault.at_s = Seconds(entry, "at", tick_ms, index, 0);
   fault.until_s = Seconds(entry, "until", tick_ms, index, -1);
   if (fault.at_s < 0) throw ConfigError(Where(index, "at_s"), std::to_string(fault.at_s), ">= 0");
   if (fault.until_s >= 0 && fault.until_s <= fault.at_s) {
     throw ConfigError(Where(index, "until_s"), std::to_string(fault.until_s), "> at_s");
   }
-  const YAML::Node body = entry[name];
-  const YAML::Node args = body.IsMap() ? body : YAML::Node(YAML::NodeType::Map);
-  auto percent = [&](const std::string& key, int fallback) {
-    if (!args[key]) return fallback;
-    const int value = Get<int>(args[key], Where(index, name + "." + key), "an integer percent 0..100");
-    if (value < 0 || value > 100) {
-      throw ConfigError(Where(index, name + "." + key), std::to_string(value), "0..100");
-    }
-    return value;
-  };
-  auto domains = [&](std::vector<DomainName> fallback) {
-    if (!args["domains"]) return fallback;
-    std::vector<DomainName> out;
-    for (const auto& d : Get<std::vector<std::string>>(args["domains"], Where(index, name + ".domains"),
-                                                       "a list of domain names")) {
-      out.push_back(ParseDomain(d, Where(index, name + ".domains")));
-    }
-    return out;
-  };
-  const std::vector<DomainName> radio = {DomainName::kShortRange, DomainName::kLongRange};
-  if (args["hosts"]) fault.hosts = HostList(args["hosts"], Where(index, name + ".hosts"));
-
-  if (name == "partition") {
-    fault.kind = FaultKind::kPartition;
-    CheckKeys(args, Where(index, name), {"groups"});
-    if (!args["groups"]) throw ConfigError(Where(index, "partition.groups"), "(missing)", "two or more lists of hosts");
-    fault.groups = Get<std::vector<std::vector<std::string>>>(
-        args["groups"], Where(index, "partition.groups"), "two or more lists of hosts");
-    if (fault.groups.size() < 2) {
-      throw ConfigError(Where(index, "partition.groups"), std::to_string(fault.groups.size()) + " group(s)",
-                        "two or more lists of hosts");
-    }
-  } else if (name == "loss") {
-    fault.kind = FaultKind::kLoss;
-    CheckKeys(args, Where(index, name), {"percent", "hosts", "domains"});
-    fault.percent = percent("percent", -1);
-    if (fault.percent < 0) throw ConfigError(Where(index, "loss.percent"), "(missing)", "0..100");
-    fault.domains = domains(radio);
-  } else if (name == "bursty_loss") {
-    fault.kind = FaultKind::kBurstyLoss;
-    CheckKeys(args, Where(index, name),
-              {"bad_percent", "good_percent", "mean_good_s", "mean_bad_s", "hosts", "domains"});
-    fault.percent = percent("bad_percent", 100);
-    fault.good_percent = percent("good_percent", 0);
-    if (args["mean_good_s"]) fault.mean_good_s = Get<double>(args["mean_good_s"], Where(index, "bursty_loss.mean_good_s"), "seconds > 0");
-    if (args["mean_bad_s"]) fault.mean_bad_s = Get<double>(args["mean_bad_s"], Where(index, "bursty_loss.mean_bad_s"), "seconds > 0");
-    if (fault.mean_good_s <= 0 || fault.mean_bad_s <= 0) {
-      throw ConfigError(Where(index, "bursty_loss.mean_*_s"), "<= 0", "seconds > 0");
-    }
-    fault.domains = domains(radio);
-  } else if (name == "rate") {
-    fault.kind = FaultKind::kRate;
-    CheckKeys(args, Where(index, name), {"rate", "hosts"});
-    if (!args["rate"]) throw ConfigError(Where(index, "rate.rate"), "(missing)", "a tc rate like 256kbit");
-    fault.rate = args["rate"].as<std::string>();
-    const auto digits = fault.rate.find_first_not_of("0123456789");
-    const std::string unit = digits == std::string::npos ? "" : fault.rate.substr(digits);
-    if (digits == 0 || (unit != "bit" && unit != "kbit" && unit != "mbit")) {
-      throw ConfigError(Where(index, "rate.rate"), "'" + fault.rate + "'", "an integer with bit, kbit or mbit");
-    }
-  } else if (name == "cut_domain") {
-    fault.kind = FaultKind::kCutDomain;
-    CheckKeys(args, Where(index, name), {"hosts", "domains"});
-    if (!args["domains"]) throw ConfigError(Where(index, "cut_domain.domains"), "(missing)", "short_range and/or long_range");
-    fault.domains = domains({});
-  } else if (name == "kill") {
-    fault.kind = FaultKind::kKill;
-    CheckKeys(args, Where(index, name), {"hosts"});
-    if (fault.hosts.empty()) throw ConfigError(Where(index, "kill.hosts"), "(missing)", "the agent hosts to kill");
-  } else {
-    fault.kind = FaultKind::kRestartWorld;
-    CheckKeys(args, Where(index, name), {});
-    fault.hosts = {"world"};
-  }
+  const FaultArgs args(entry[handler.name], index, handler.name);
+  if (args.Has("hosts")) fault.hosts = HostList(args.body()["hosts"], args.Key("hosts"));
+  handler.parse(args, &fault);
   return fault;
 }
 
@@ -196,18 +119,7 @@ std::string ToString(DomainName domain) {
   return "?";
 }
 
-std::string ToString(FaultKind kind) {
-  switch (kind) {
-    case FaultKind::kPartition: return "partition";
-    case FaultKind::kLoss: return "loss";
-    case FaultKind::kBurstyLoss: return "bursty_loss";
-    case FaultKind::kRate: return "rate";
-    case FaultKind::kCutDomain: return "cut_domain";
-    case FaultKind::kKill: return "kill";
-    case FaultKind::kRestartWorld: return "restart_world";
-  }
-  return "?";
-}
+std::string ToString(FaultKind kind) { return HandlerFor(kind).name; }
 
 std::vector<std::string> DrillSpec::AgentHosts() const {
   std::vector<std::string> hosts;
@@ -229,9 +141,9 @@ DrillSpec ParseDrill(const std::string& yaml_text) {
   if (!root["name"]) throw ConfigError("name", "(missing)", "a drill name");
   spec.name = root["name"].as<std::string>();
   if (root["description"]) spec.description = root["description"].as<std::string>();
-  if (root["agents"]) spec.agents = Get<int>(root["agents"], "agents", "an integer 2..32");
+  if (root["agents"]) spec.agents = YamlAs<int>(root["agents"], "agents", "an integer 2..32");
   if (spec.agents < 2 || spec.agents > 32) throw ConfigError("agents", std::to_string(spec.agents), "2..32");
-  if (root["duration_s"]) spec.duration_s = Get<double>(root["duration_s"], "duration_s", "seconds > 0");
+  if (root["duration_s"]) spec.duration_s = YamlAs<double>(root["duration_s"], "duration_s", "seconds > 0");
   if (spec.duration_s <= 0 || spec.duration_s > 3600) {
     throw ConfigError("duration_s", std::to_string(spec.duration_s), "(0, 3600]");
   }
@@ -239,12 +151,12 @@ DrillSpec ParseDrill(const std::string& yaml_text) {
   if (spec.workload != "probe" && spec.workload != "swarm") {
     throw ConfigError("workload", "'" + spec.workload + "'", "probe, swarm");
   }
-  if (root["tick_ms"]) spec.tick_ms = Get<int>(root["tick_ms"], "tick_ms", "an integer 1..10000");
+  if (root["tick_ms"]) spec.tick_ms = YamlAs<int>(root["tick_ms"], "tick_ms", "an integer 1..10000");
   if (spec.tick_ms < 1 || spec.tick_ms > 10000) throw ConfigError("tick_ms", std::to_string(spec.tick_ms), "1..10000");
-  if (root["period_ms"]) spec.period_ms = Get<int>(root["period_ms"], "period_ms", "an integer 1..10000");
+  if (root["period_ms"]) spec.period_ms = YamlAs<int>(root["period_ms"], "period_ms", "an integer 1..10000");
   if (spec.period_ms < 1 || spec.period_ms > 10000) throw ConfigError("period_ms", std::to_string(spec.period_ms), "1..10000");
   if (root["scenario"]) {
-    spec.scenario = Get<std::map<std::string, std::string>>(root["scenario"], "scenario", "a map of scenario keys");
+    spec.scenario = YamlAs<std::map<std::string, std::string>>(root["scenario"], "scenario", "a map of scenario keys");
   }
   std::set<std::string> known = {"world"};
   for (const auto& h : spec.AgentHosts()) known.insert(h);

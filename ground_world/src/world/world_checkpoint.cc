@@ -4,76 +4,63 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "hexswarm/core/errors.h"
 
 namespace hexswarm {
 namespace {
 
-constexpr char kMagic[] = "hexswarm-world-checkpoint 1";
+constexpr char kFormat[] = "hexswarm-world-checkpoint";
+constexpr int kVersion = 1;
+constexpr char kAllowed[] =
+    "a hexswarm world checkpoint: JSON with format, version 1, step, refused_moves, "
+    "steps_to_90pct, hash, positions, visits, path_lengths";
 
 template <typename T>
-void Line(std::ostringstream* out, const char* key, const std::vector<T>& values) {
-  *out << key;
-  for (const T& v : values) *out << ' ' << v;
-  *out << '\n';
-}
-
-template <typename T>
-std::vector<T> Values(std::istringstream* in) {
-  std::vector<T> out;
-  T v;
-  while (*in >> v) out.push_back(v);
-  return out;
+T Field(const nlohmann::json& j, const char* key) {
+  if (!j.contains(key)) throw ConfigError("checkpoint", std::string("(no '") + key + "')", kAllowed);
+  try {
+    return j.at(key).get<T>();
+  } catch (const nlohmann::json::exception&) {
+    throw ConfigError("checkpoint." + std::string(key), j.at(key).dump(), kAllowed);
+  }
 }
 
 }  // namespace
 
 std::string CheckpointText(const WorldRun::State& s) {
-  std::ostringstream out;
-  out << kMagic << '\n'
-      << "step " << s.step << '\n'
-      << "refused_moves " << s.refused_moves << '\n'
-      << "steps_to_90pct " << s.steps_to_90pct << '\n'
-      << "hash " << s.hash << '\n';
-  Line(&out, "positions", s.positions);
-  Line(&out, "visits", s.visits);
-  Line(&out, "path_lengths", s.path_lengths);
-  return out.str();
+  const nlohmann::json j = {{"format", kFormat},
+                            {"version", kVersion},
+                            {"step", s.step},
+                            {"refused_moves", s.refused_moves},
+                            {"steps_to_90pct", s.steps_to_90pct},
+                            {"hash", s.hash},
+                            {"positions", s.positions},
+                            {"visits", s.visits},
+                            {"path_lengths", s.path_lengths}};
+  return j.dump() + "\n";
 }
 
 WorldRun::State ParseCheckpoint(const std::string& text) {
-  std::istringstream lines(text);
-  std::string line;
-  if (!std::getline(lines, line) || line != kMagic) {
-    throw ConfigError("checkpoint", "'" + line + "'", std::string("a file starting with '") + kMagic + "'");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception&) {
+    throw ConfigError("checkpoint", "'" + text.substr(0, 40) + "'", kAllowed);
+  }
+  if (!j.is_object() || Field<std::string>(j, "format") != kFormat ||
+      Field<int>(j, "version") != kVersion) {
+    throw ConfigError("checkpoint", "'" + text.substr(0, 40) + "'", kAllowed);
   }
   WorldRun::State s;
-  int seen = 0;
-  while (std::getline(lines, line)) {
-    std::istringstream in(line);
-    std::string key;
-    in >> key;
-    if (key == "step") {
-      in >> s.step;
-    } else if (key == "refused_moves") {
-      in >> s.refused_moves;
-    } else if (key == "steps_to_90pct") {
-      in >> s.steps_to_90pct;
-    } else if (key == "hash") {
-      in >> s.hash;
-    } else if (key == "positions") {
-      s.positions = Values<CellIndex>(&in);
-    } else if (key == "visits") {
-      s.visits = Values<std::uint32_t>(&in);
-    } else if (key == "path_lengths") {
-      s.path_lengths = Values<std::uint32_t>(&in);
-    } else {
-      throw ConfigError("checkpoint", "'" + key + "'", "step, refused_moves, steps_to_90pct, hash, "
-                                                       "positions, visits, path_lengths");
-    }
-    ++seen;
-  }
-  if (seen != 7) throw ConfigError("checkpoint", std::to_string(seen) + " keys", "all 7 keys");
+  s.step = Field<Step>(j, "step");
+  s.refused_moves = Field<std::uint64_t>(j, "refused_moves");
+  s.steps_to_90pct = Field<Step>(j, "steps_to_90pct");
+  s.hash = Field<std::uint64_t>(j, "hash");
+  s.positions = Field<std::vector<CellIndex>>(j, "positions");
+  s.visits = Field<std::vector<std::uint32_t>>(j, "visits");
+  s.path_lengths = Field<std::vector<std::uint32_t>>(j, "path_lengths");
   return s;
 }
 

@@ -1,5 +1,6 @@
 // What each fault does on each host, as commands run in the host's network
-// namespace: pure functions, unit-tested without a network.
+// namespace: pure functions, unit-tested without a network. Each kind's
+// commands are its handler's (ground_world/src/drill/fault_kinds.h).
 //
 // Loss drops on receipt (the input hook), so "30%" is the chance that one
 // packet to an affected host is lost; a packet between two affected hosts is

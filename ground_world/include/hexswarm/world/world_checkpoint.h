@@ -1,7 +1,8 @@
 // A world checkpoint: the run's state after a step, written atomically (a
 // temporary file renamed over the old one) so that a world killed at any
 // moment leaves the last complete step; read back by `ground_world world
-// --resume`. Plain text, one key per line.
+// --resume` and by the drills, always through LoadCheckpoint. JSON:
+// {"format": "hexswarm-world-checkpoint", "version": 1, "step": ..., ...}.
 #ifndef HEXSWARM_WORLD_WORLD_CHECKPOINT_H_
 #define HEXSWARM_WORLD_WORLD_CHECKPOINT_H_
 
