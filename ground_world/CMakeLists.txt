@@ -24,21 +24,7 @@ add_subdirectory(src/doctor)
 add_subdirectory(src/record)
 add_subdirectory(src/view)
 
-add_executable(ground_world
-  src/cli/main.cc
-  src/cli/run_command.cc
-  src/cli/world_command.cc
-  src/cli/launch_command.cc
-  src/cli/dds_run_flags.cc
-  src/cli/sweep_command.cc
-  src/cli/sweep_merge_command.cc
-  src/cli/plot_command.cc
-  src/cli/drill_command.cc
-  src/cli/doctor_command.cc
-)
-# doctor checks the source tree's test packages too.
-set_property(SOURCE src/cli/doctor_command.cc APPEND PROPERTY COMPILE_DEFINITIONS
-  HEXSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(ground_world PRIVATE
-  hexswarm::sim hexswarm::scenario_flags hexswarm::app hexswarm::dds_world
-  hexswarm::transport_dds hexswarm::sweep hexswarm::drill hexswarm::doctor CLI11::CLI11 hexswarm::warnings)
+add_subdirectory(src/cli)
+
+add_executable(ground_world src/cli/main.cc)
+target_link_libraries(ground_world PRIVATE hexswarm::ground_world_cli hexswarm::warnings)

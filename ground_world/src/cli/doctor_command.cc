@@ -93,7 +93,7 @@ int RunDoctorCommand(const DoctorFlags& flags) {
 
 }  // namespace
 
-Command MakeDoctorCommand(CLI::App* parent) {
+Command MakeDoctorCommand(CLI::App* parent, const Context& /*context*/) {
   auto flags = std::make_shared<DoctorFlags>();
   CLI::App* cmd = parent->add_subcommand(
       "doctor", "Check what each feature needs on this host (exit 1 if something is missing)");

@@ -8,7 +8,7 @@
 
 namespace hexswarm::cli {
 
-Command MakeDoctorCommand(CLI::App* parent);
+Command MakeDoctorCommand(CLI::App* parent, const Context& context);
 
 }  // namespace hexswarm::cli
 

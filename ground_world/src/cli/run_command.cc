@@ -16,6 +16,7 @@ namespace {
 
 struct RunOptions {
   ScenarioFlags scenario;
+  const AlgorithmTable* algorithms = nullptr;  // the program's
   bool json = false;
   std::vector<std::string> render;  // map pictures, .png or .svg
 };
@@ -24,7 +25,7 @@ struct RunOptions {
 constexpr std::size_t kPathSteps = 30;
 
 int Run(const RunOptions& options, const StopToken& stop) {
-  const Scenario scenario = LoadFromFlags(options.scenario);
+  const Scenario scenario = LoadFromFlags(options.scenario, *options.algorithms);
   sweep::CheckRenderOutputs(options.render);
   Simulation sim(scenario);  // validates the world before anything runs
   sweep::PathHistory paths(options.render.empty() ? 0 : kPathSteps);
@@ -42,11 +43,12 @@ int Run(const RunOptions& options, const StopToken& stop) {
 
 }  // namespace
 
-Command MakeRunCommand(CLI::App* parent) {
+Command MakeRunCommand(CLI::App* parent, const Context& context) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* cmd = parent->add_subcommand(
       "run", "Run one in-process simulation (default: whrnn-src, 40x40 hex, 25 drones)");
-  AddScenarioFlags(cmd, &options->scenario);
+  AddScenarioFlags(cmd, &options->scenario, context.algorithms);
+  options->algorithms = &context.algorithms;
   cmd->add_flag("--json", options->json, "print the metrics as JSON");
   cmd->add_option("--render", options->render,
                   "draw the map at the end of the run (obstacles, visit counts, subareas, "
