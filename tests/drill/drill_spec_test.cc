@@ -1,5 +1,6 @@
 // The drill format: what is accepted, what is refused and how.
 #include "hexswarm/drill/drill_spec.h"
+#include "hexswarm/drill/kernel_check.h"
 
 #include <gtest/gtest.h>
 
@@ -43,16 +44,71 @@ faults:
   EXPECT_EQ(spec.faults[5].kind, FaultKind::kKill);
 }
 
-TEST(DrillSpecTest, RefusesWhatTheKernelCannotDoNamingTheFault) {
-  for (const std::string fault : {"delay", "jitter", "reorder", "duplicate", "corrupt"}) {
-    try {
-      ParseDrill("name: t\nfaults:\n  - " + fault + ": {ms: 50}\n    at_s: 1\n");
-      FAIL() << fault << " was accepted";
-    } catch (const RefusedFaultError& e) {
-      EXPECT_NE(std::string(e.what()).find("'" + fault + "'"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("netem"), std::string::npos) << e.what();
-    }
+TEST(DrillSpecTest, ParsesTheNetemFaults) {
+  const DrillSpec spec = ParseDrill(
+      "name: t\nfaults:\n"
+      "  - delay: {ms: 50, jitter_ms: 5, hosts: [a1]}\n    at_s: 1\n    until_s: 2\n"
+      "  - jitter: {jitter_ms: 20}\n    at_s: 3\n    until_s: 4\n"
+      "  - reorder: {percent: 25}\n    at_s: 5\n    until_s: 6\n"
+      "  - duplicate: {percent: 10}\n    at_s: 7\n    until_s: 8\n");
+  ASSERT_EQ(spec.faults.size(), 4u);
+  EXPECT_EQ(spec.faults[0].kind, FaultKind::kDelay);
+  EXPECT_EQ(spec.faults[0].delay_ms, 50);
+  EXPECT_EQ(spec.faults[0].jitter_ms, 5);
+  EXPECT_EQ(spec.faults[1].kind, FaultKind::kJitter);
+  EXPECT_EQ(spec.faults[1].delay_ms, 10);  // its default mean
+  EXPECT_EQ(spec.faults[1].jitter_ms, 20);
+  EXPECT_EQ(spec.faults[2].percent, 25);
+  EXPECT_EQ(spec.faults[3].kind, FaultKind::kDuplicate);
+}
+
+TEST(DrillSpecTest, RefusesTwoRootQdiscsOnOneHostAtOnce) {
+  try {
+    ParseDrill(
+        "name: t\nfaults:\n"
+        "  - rate: {rate: 64kbit, hosts: [a1]}\n    at_s: 1\n    until_s: 5\n"
+        "  - delay: {ms: 50}\n    at_s: 2\n    until_s: 3\n");
+    FAIL() << "overlapping rate and delay accepted";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("faults[1].delay"), std::string::npos) << what;
+    EXPECT_NE(what.find("a1"), std::string::npos) << what;
   }
+  // One after the other on the same host, or at once on different hosts.
+  EXPECT_NO_THROW(ParseDrill(
+      "name: t\nfaults:\n"
+      "  - rate: {rate: 64kbit, hosts: [a1]}\n    at_s: 1\n    until_s: 2\n"
+      "  - delay: {ms: 50, hosts: [a1]}\n    at_s: 2\n    until_s: 3\n"
+      "  - duplicate: {percent: 5, hosts: [a2]}\n    at_s: 1\n    until_s: 3\n"));
+}
+
+TEST(DrillSpecTest, AFaultNoKernelCanDoIsAnUnknownKey) {
+  EXPECT_THROW(ParseDrill("name: t\nfaults:\n  - corrupt: {percent: 5}\n    at_s: 1\n"),
+               ConfigError);
+}
+
+TEST(DrillSpecTest, RefusesNetemFaultsWhereTheProbeFoundNoNetem) {
+  const DrillSpec spec = ParseDrill(
+      "name: t\nfaults:\n  - loss: {percent: 30}\n    at_s: 1\n"
+      "  - reorder: {percent: 25}\n    at_s: 5\n    until_s: 6\n");
+  doctor::Feature absent;
+  absent.command = "tc qdisc add dev hxprobe root netem";
+  absent.output = "Error: Specified qdisc kind is unknown.";
+  try {
+    CheckKernel(spec, absent);
+    FAIL() << "reorder accepted without netem";
+  } catch (const RefusedFaultError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("fault 1 'reorder'"), std::string::npos) << what;
+    EXPECT_NE(what.find("qdisc kind is unknown"), std::string::npos) << what;  // what the probe said
+    EXPECT_NE(what.find("modprobe sch_netem"), std::string::npos) << what;     // how to get it
+  }
+  doctor::Feature present;
+  present.present = true;
+  EXPECT_NO_THROW(CheckKernel(spec, present));
+  // Without netem faults the probe's answer does not matter.
+  EXPECT_NO_THROW(CheckKernel(ParseDrill("name: t\nfaults:\n  - loss: {percent: 30}\n    at_s: 1\n"),
+                              absent));
 }
 
 TEST(DrillSpecTest, RefusesBadValuesWithTheirKey) {

@@ -80,6 +80,35 @@ TEST(FaultCommandsTest, CutDomainDropsItsPortsBothWays) {
   EXPECT_EQ(cmds[0].input.find("9900"), std::string::npos);  // short range untouched
 }
 
+TEST(FaultCommandsTest, NetemFaultsReplaceTheRootQdiscAndDeleteItOnUndo) {
+  const auto apply = [](FaultKind kind, int delay, int jitter, int percent) {
+    Fault f;
+    f.kind = kind;
+    f.delay_ms = delay;
+    f.jitter_ms = jitter;
+    f.percent = percent;
+    f.hosts = {"a2"};
+    const auto cmds = ApplyCommands(f, 0, kHosts, kAgents, Ids());
+    EXPECT_EQ(cmds.size(), 1u);
+    EXPECT_EQ(cmds[0].host, "a2");
+    EXPECT_EQ(UndoCommands(f, 0, kHosts, kAgents)[0].argv,
+              (std::vector<std::string>{"tc", "qdisc", "del", "dev", "eth0", "root"}));
+    return cmds[0].argv;
+  };
+  using V = std::vector<std::string>;
+  const V head = {"tc", "qdisc", "replace", "dev", "eth0", "root", "netem"};
+  const auto with = [&](V tail) {
+    V v = head;
+    v.insert(v.end(), tail.begin(), tail.end());
+    return v;
+  };
+  EXPECT_EQ(apply(FaultKind::kDelay, 50, 0, 0), with({"delay", "50ms"}));
+  EXPECT_EQ(apply(FaultKind::kDelay, 50, 5, 0), with({"delay", "50ms", "5ms"}));
+  EXPECT_EQ(apply(FaultKind::kJitter, 10, 20, 0), with({"delay", "10ms", "20ms"}));
+  EXPECT_EQ(apply(FaultKind::kReorder, 10, 0, 25), with({"delay", "10ms", "reorder", "25%"}));
+  EXPECT_EQ(apply(FaultKind::kDuplicate, 0, 0, 7), with({"duplicate", "7%"}));
+}
+
 TEST(FaultCommandsTest, RateIsTbfAndBurstySwitchesReplaceTheRule) {
   Fault rate;
   rate.kind = FaultKind::kRate;

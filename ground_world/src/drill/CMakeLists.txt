@@ -6,6 +6,7 @@ add_library(hexswarm_drill
   rtps_ports.cc
   fault_kinds.cc
   network_faults.cc
+  netem_faults.cc
   process_faults.cc
   fault_commands.cc
   host_tool.cc
@@ -18,7 +19,7 @@ add_library(hexswarm::drill ALIAS hexswarm_drill)
 target_include_directories(hexswarm_drill PUBLIC
   $<BUILD_INTERFACE:${HEXSWARM_GROUND_WORLD_INCLUDE}>)
 target_link_libraries(hexswarm_drill
-  PUBLIC hexswarm::core hexswarm::app nlohmann_json::nlohmann_json
+  PUBLIC hexswarm::core hexswarm::app hexswarm::doctor nlohmann_json::nlohmann_json
   PRIVATE hexswarm::vendor_registry hexswarm::world
     hexswarm::qos yaml-cpp fmt::fmt hexswarm::warnings)
 

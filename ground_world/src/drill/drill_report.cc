@@ -73,7 +73,8 @@ nlohmann::json ResultToJson(const DrillResult& r) {
   }
   return {{"drill", r.drill},     {"hosts", r.hosts},         {"dds", r.dds},
           {"discovery", r.discovery}, {"workload", r.workload}, {"agents", r.agents},
-          {"vendors", r.vendors}, {"duration_s", r.duration_s}, {"run", r.run},
+          {"vendors", r.vendors}, {"duration_s", r.duration_s}, {"timeline_s", r.timeline_s},
+          {"kept", r.kept}, {"run", r.run},
           {"work_dir", r.work_dir}, {"completed", r.completed}, {"interrupted", r.interrupted},
           {"error", r.error},     {"cleaned_up", r.cleaned_up}, {"messages", messages},
           {"faults", faults},
@@ -82,9 +83,12 @@ nlohmann::json ResultToJson(const DrillResult& r) {
 }
 
 std::string ResultTable(const DrillResult& r) {
-  std::string out = fmt::format("drill {} on {} hosts ({} discovery), dds {}, {} agents, {:.0f} s: {}\n",
-                                r.drill, r.hosts, r.discovery, r.dds, r.agents, r.duration_s,
-                                r.completed ? "completed" : (r.interrupted ? "INTERRUPTED" : "FAILED"));
+  std::string out = fmt::format(
+      "drill {} on {} hosts ({} discovery), dds {}, {} agents, ran {:.1f} s of at most {:.0f} s: {}\n",
+      r.drill, r.hosts, r.discovery, r.dds, r.agents, r.timeline_s, r.duration_s,
+      r.completed ? "completed" : (r.interrupted ? "INTERRUPTED" : "FAILED"));
+  out += r.kept ? "logs and records kept in " + r.work_dir + "\n"
+                : "work folder " + r.work_dir + " removed (--keep keeps it)\n";
   if (!r.error.empty()) out += "error: " + r.error + "\n";
   out += fmt::format("{:<12} {:>9} {:>9} {:>7} {:>7}\n", "messages", "expected", "received", "lost", "lost%");
   for (const auto& [kind, loss] : r.messages) {

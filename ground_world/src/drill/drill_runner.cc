@@ -76,9 +76,24 @@ class Runner final : public FaultActions {
     return false;
   }
 
+  void Report(const std::string& phase) {
+    if (!options_.on_progress) return;
+    DrillProgress p;
+    p.phase = phase;
+    p.t_s = epoch_ms_ == 0 ? 0 : Now();
+    p.cap_s = spec_.duration_s;
+    for (const int i : active_) {
+      const FaultResult& f = result_->faults[static_cast<std::size_t>(i)];
+      p.active.push_back(f.kind + (f.hosts.empty() ? "" : " (" + f.hosts + ")"));
+    }
+    options_.on_progress(p);
+  }
+
   void Play() {
     BringUp();
-    if (!PlayTimeline(Timeline())) return;
+    const bool played = PlayTimeline(Timeline());
+    result_->timeline_s = Now();
+    if (!played) return;
     StopWorkload();
     result_->completed = true;
   }
@@ -89,10 +104,12 @@ class Runner final : public FaultActions {
     std::vector<std::string> hosts = {"world"};
     for (const auto& a : spec_.AgentHosts()) hosts.push_back(a);
     mkdir((options_.work_dir + "/out").c_str(), 0755);
+    Report("hosts up");
     hosts_up_ = true;
     tool_.Up(hosts, options_.discovery);
     epoch_ms_ = WallMs();
     if (Swarm()) {
+      Report("baseline");
       RunBaseline();
       StartWorld();
       for (int i = 0; i < spec_.agents; ++i) StartAgent(i);
@@ -132,6 +149,8 @@ class Runner final : public FaultActions {
       for (const auto& b : bursty_) t = std::min(t, b.next_switch_s);
       // The swarm ends when the world does (full coverage or step limit).
       if (Swarm()) t = std::min(t, Now() + 0.2);
+      if (options_.on_progress) t = std::min(t, Now() + 0.5);
+      Report("timeline");
       if (!WaitUntil(t)) return false;
       if (t >= spec_.duration_s) return true;
       if (Swarm() && pids_["world"] > 0 && process::WaitFor(pids_["world"], std::chrono::milliseconds(0))) {
@@ -156,6 +175,7 @@ class Runner final : public FaultActions {
   // One deadline for all of the end (not one per process), so that the
   // whole drill stays bounded: duration + 30 s + 20 s.
   void StopWorkload() {
+    Report("stopping");
     const auto end_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
     auto left = [&] {
       const auto now = std::chrono::steady_clock::now();

@@ -8,13 +8,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include "fault_kinds.h"
+#include "hexswarm/drill/kernel_check.h"
 
 namespace hexswarm::drill {
 namespace {
-
-// Faults that need netem, which this kernel does not have.
-const char* const kNetemFaults[] = {"delay", "jitter", "reorder", "reordering",
-                                    "duplicate", "corrupt", "latency"};
 
 std::string Where(std::size_t index, const std::string& key) {
   return "faults[" + std::to_string(index) + "]." + key;
@@ -56,21 +53,12 @@ double Seconds(const YAML::Node& entry, const std::string& base, int tick_ms,
   return fallback;
 }
 
-// The one fault an entry names (its key), refusing what needs netem.
+// The one fault an entry names (its key).
 const FaultHandler& FaultOf(const YAML::Node& entry, std::size_t index) {
   const std::set<std::string> timing = {"at_s", "at_step", "until_s", "until_step"};
   const FaultHandler* found = nullptr;
   for (const auto& item : entry) {
     const auto key = item.first.as<std::string>();
-    for (const char* netem : kNetemFaults) {
-      if (key == netem) {
-        throw RefusedFaultError(
-            "drill fault " + std::to_string(index) + " '" + key +
-            "' is refused: this kernel has no netem, so delay, jitter, reordering, "
-            "duplication and corruption cannot be emulated (loss: nftables numgen; "
-            "bandwidth: tc tbf; partitions: nftables drop)");
-      }
-    }
     if (timing.count(key) != 0) continue;
     const FaultHandler* handler = HandlerNamed(key);
     if (handler == nullptr) {
@@ -187,6 +175,7 @@ DrillSpec ParseDrill(const std::string& yaml_text) {
       spec.faults.push_back(fault);
     }
   }
+  CheckQdiscFaults(spec);
   return spec;
 }
 

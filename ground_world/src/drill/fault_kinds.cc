@@ -14,6 +14,7 @@ DomainName ParseDomain(const std::string& text, const std::string& key) {
 
 std::vector<FaultHandler> MakeHandlers() {
   std::vector<FaultHandler> all = NetworkFaultHandlers();
+  for (const FaultHandler& h : NetemFaultHandlers()) all.push_back(h);
   for (const FaultHandler& h : ProcessFaultHandlers()) all.push_back(h);
   return all;
 }

@@ -93,13 +93,20 @@ struct FaultHandler {
   void (*undo)(FaultActions& drill, const Fault& f, int index);
 };
 
+// What a network fault does to a running drill: its apply (undo) commands
+// run on the hosts, and it is in place (gone). network_faults.cc.
+void ApplyNetwork(FaultActions& drill, const Fault& f, int index);
+void UndoNetwork(FaultActions& drill, const Fault& f, int index);
+
 // Every kind, in the order docs/DRILLS.md lists them.
 const std::vector<FaultHandler>& FaultHandlers();
 const FaultHandler& HandlerFor(FaultKind kind);
 const FaultHandler* HandlerNamed(const std::string& name);  // nullptr if none
 
-// The handlers of each group of kinds (network_faults.cc, process_faults.cc).
+// The handlers of each group of kinds (network_faults.cc, netem_faults.cc,
+// process_faults.cc).
 std::vector<FaultHandler> NetworkFaultHandlers();
+std::vector<FaultHandler> NetemFaultHandlers();
 std::vector<FaultHandler> ProcessFaultHandlers();
 
 }  // namespace hexswarm::drill

@@ -60,16 +60,6 @@ std::vector<HostCommand> DeleteTable(const Fault& f, int index, const FaultSite&
   return out;
 }
 
-void ApplyNetwork(FaultActions& drill, const Fault& f, int index) {
-  drill.SetActive(index, true);
-  drill.RunOnHosts(HandlerFor(f.kind).apply_commands(f, index, drill.Site()));
-}
-
-void UndoNetwork(FaultActions& drill, const Fault& f, int index) {
-  drill.SetActive(index, false);
-  drill.RunOnHosts(HandlerFor(f.kind).undo_commands(f, index, drill.Site()));
-}
-
 // partition: groups of hosts that cannot hear each other; each drops on
 // receipt what comes from the others (the world and hosts in no group are
 // never cut).
@@ -181,6 +171,17 @@ std::vector<HostCommand> CutCommands(const Fault& f, int index, const FaultSite&
 }
 
 }  // namespace
+
+void ApplyNetwork(FaultActions& drill, const Fault& f, int index) {
+  drill.SetActive(index, true);
+  drill.RunOnHosts(HandlerFor(f.kind).apply_commands(f, index, drill.Site()));
+}
+
+void UndoNetwork(FaultActions& drill, const Fault& f, int index) {
+  drill.SetActive(index, false);
+  drill.RunOnHosts(HandlerFor(f.kind).undo_commands(f, index, drill.Site()));
+}
+
 
 std::vector<FaultHandler> NetworkFaultHandlers() {
   return {

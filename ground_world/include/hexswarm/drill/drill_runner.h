@@ -7,6 +7,7 @@
 #define HEXSWARM_DRILL_DRILL_RUNNER_H_
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -17,6 +18,14 @@
 #include "hexswarm/drill/probe_analysis.h"
 
 namespace hexswarm::drill {
+
+// Where a running drill is, for a progress line (drill_command.cc).
+struct DrillProgress {
+  std::string phase;            // "hosts up", "baseline", "timeline", "stopping"
+  double t_s = 0;               // drill time (0 until the timeline starts)
+  double cap_s = 0;             // the timeline's cap
+  std::vector<std::string> active;  // the faults in place: "loss (a0 a1)"
+};
 
 struct DrillOptions {
   std::string hosts = "netns";         // netns | podman
@@ -32,6 +41,9 @@ struct DrillOptions {
   bool no_faults = false;              // the same drill without its faults
   std::uint64_t seed = 1;              // bursty loss
   std::int64_t warmup_ms = 2000;       // discovery, excluded from loss
+  // Called at each phase and at least twice a second on the timeline (may
+  // be empty).
+  std::function<void(const DrillProgress&)> on_progress;
 };
 
 struct FaultResult {
@@ -56,7 +68,9 @@ struct DrillResult {
   std::string run;
   std::string work_dir;
   int agents = 0;
-  double duration_s = 0;
+  double duration_s = 0;     // the timeline's cap (the drill file's duration_s)
+  double timeline_s = 0;     // how long the timeline ran (a swarm ends with its world)
+  bool kept = false;         // the work folder was kept (failure, --keep or --work-dir)
   bool completed = false;    // the timeline ran to its end
   bool interrupted = false;  // the stop token stopped it (a signal)
   std::string error;

@@ -1,8 +1,9 @@
 // A drill: a timeline of network and process faults against a swarm running
 // on separate hosts (network namespaces or podman containers). Parsed from
 // the YAML files of deploy/drills/ (see docs/DRILLS.md for the format).
-// Faults the kernel cannot produce (no netem: delay, jitter, reordering,
-// duplication, corruption) are refused with RefusedFaultError, never skipped.
+// Faults the kernel cannot produce (delay, jitter, reorder and duplicate need
+// tc netem: CheckKernel refuses them where the kernel has none) are refused
+// with RefusedFaultError, never skipped.
 #ifndef HEXSWARM_DRILL_DRILL_SPEC_H_
 #define HEXSWARM_DRILL_DRILL_SPEC_H_
 
@@ -29,6 +30,10 @@ enum class FaultKind {
   kBurstyLoss,   // two-state (Gilbert-Elliott) loss driven by the runner
   kRate,         // bandwidth cap on the hosts' egress (tc tbf)
   kCutDomain,    // one DDS domain of the hosts cut both ways (its UDP ports)
+  kDelay,        // added latency on the hosts' egress, with optional jitter (tc netem)
+  kJitter,       // latency that varies around a base delay (tc netem)
+  kReorder,      // a share of datagrams sent ahead of the delayed rest (tc netem)
+  kDuplicate,    // a share of datagrams sent twice (tc netem)
   kKill,         // kill -9 the hosts' processes; restarted at `until`
   kRestartWorld  // kill -9 the world; restarted at `until` from its checkpoint
 };
@@ -46,6 +51,8 @@ struct Fault {
   double mean_good_s = 1.0;                      // bursty: mean sojourn in good
   double mean_bad_s = 0.2;                       // bursty: mean sojourn in bad
   std::string rate;                              // rate: tc rate, e.g. "256kbit"
+  int delay_ms = 0;                              // netem: delay (reorder: of the rest)
+  int jitter_ms = 0;                             // netem: delay +- jitter
   std::vector<DomainName> domains;               // loss, cut: which domains
 };
 
