@@ -87,6 +87,12 @@ add_test(NAME drill_hosts_tool
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hosts_tool_test.sh $<TARGET_FILE:ground_world>)
 set_tests_properties(drill_hosts_tool PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 60)
 
+# The work folder removed after a passed drill (kept with --keep), the
+# header's times and the progress line.
+add_test(NAME drill_keep
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/keep_test.sh $<TARGET_FILE:ground_world>)
+set_tests_properties(drill_keep PROPERTIES LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 120)
+
 # A restarted world resumes the run from its checkpoint.
 add_executable(world_checkpoint_test world_checkpoint_test.cc)
 target_link_libraries(world_checkpoint_test PRIVATE
