@@ -39,6 +39,8 @@ add_subdirectory(src/transport)
 # acts, publishes (vendor-free: only the transport interfaces).
 add_library(hexswarm_agent_node
   src/node/run_config.cc
+  src/node/discovery.cc
+  src/node/system_discovery.cc
   src/node/inbox_gatherer.cc
   src/node/agent_node.cc
 )

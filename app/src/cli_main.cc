@@ -24,6 +24,8 @@ int ParseAndRun(const char* program, CLI::App* app, int argc, char** argv,
   } catch (const CLI::ParseError& e) {
     app->exit(e);
     return ExitCode::kBadInput;
+  } catch (const Error& e) {  // a flag's own check (e.g. --discovery's parser)
+    return Report(program, e.what(), e.exit_code());
   }
   try {
     return body();

@@ -1,17 +1,17 @@
 # shellcheck shell=bash
-# Generates the DDS configuration of each host from templates/ (sourced by
+# Generates the DDS configuration of each host from qos_profiles/discovery/ (sourced by
 # hexswarm-hosts and ../podman/hexswarm-podman).
 #
 #   render_dds_configs DIR DISCOVERY HOST=ADDRESS...
 # writes, for DISCOVERY = multicast | peers, a qos_profiles directory per host
 # (what drone_agent/ground_world --qos-dir read): each vendor's file, rendered
-# from templates/<file>.<DISCOVERY>.in (fastdds_profiles.xml with the Fast DDS
+# from qos_profiles/discovery/<file>.<DISCOVERY>.in (fastdds_profiles.xml with the Fast DDS
 # profile hexswarm_participant, cyclonedds.xml, ...: the file names the vendor
 # registry gives), and a copy of the vendor-neutral QoS file
 # (HEXSWARM_QOS_FILE, default qos_profiles/hexswarm_qos.yaml of this repository).
 
-DDS_TEMPLATES="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/templates"
-DDS_QOS_FILE="${HEXSWARM_QOS_FILE:-$DDS_TEMPLATES/../../../qos_profiles/hexswarm_qos.yaml}"
+DDS_TEMPLATES="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../qos_profiles/discovery" && pwd)"
+DDS_QOS_FILE="${HEXSWARM_QOS_FILE:-$DDS_TEMPLATES/../hexswarm_qos.yaml}"
 # Participants of one vendor per host and domain: one process per host (an
 # agent or the world) has one participant per domain; 4 leaves room for a
 # restarted process whose predecessor's participant has not yet expired.
@@ -38,7 +38,7 @@ render_dds_configs() {
   for pair in "$@"; do peers+="${pair#*=} "; done
   for pair in "$@"; do
     mkdir -p "$dir/${pair%%=*}"
-    # Every vendor's file: templates/<file>.<discovery>.in renders <file>.
+    # Every vendor's file: qos_profiles/discovery/<file>.<discovery>.in renders <file>.
     for template in "$DDS_TEMPLATES"/*."${discovery}".in; do
       local file
       file="$(basename "$template" ".${discovery}.in")"

@@ -145,6 +145,10 @@ int main(int argc, char** argv) {
   app.add_option("--run-name", flags.naming.run_name,
                  "partition names of this run (default: those of hexswarm_qos.yaml)");
   app.add_option("--qos-dir", flags.naming.qos_dir, "the qos_profiles directory");
+  app.add_option_function<std::string>(
+      "--discovery",
+      [&flags](const std::string& v) { flags.naming.discovery = hexswarm::ParseDiscovery(v); },
+      hexswarm::kDiscoveryHelp);
   app.add_flag("--verbose", flags.verbose, "print the drop counts at the end");
   app.add_flag("--rejoin", flags.rejoin,
                "restarted agent: get the map back from the peers (resync) and number messages after the step");

@@ -55,6 +55,21 @@ TEST(EntrySeam, AForeignExceptionIsCaughtWithAMessage) {
   EXPECT_EQ(Seam([]() -> int { throw 42; }).code, ExitCode::kFailure);
 }
 
+TEST(EntrySeam, AFlagsOwnCheckIsReportedWithItsExitCode) {
+  CLI::App app{"test"};
+  app.add_option_function<std::string>("--mode", [](const std::string& v) {
+    throw ConfigError("mode", "'" + v + "'", "fast or slow");
+  });
+  std::vector<std::string> args{"seam_test", "--mode", "warp"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  ::testing::internal::CaptureStderr();
+  const int code = cli::ParseAndRun("seam_test", &app, 3, argv.data(), [] { return 0; });
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(code, ConfigError::kExitCode);
+  EXPECT_NE(err.find("seam_test: invalid value for 'mode': 'warp'"), std::string::npos) << err;
+}
+
 TEST(EntrySeam, ABadCommandLineIsBadInput) {
   bool ran = false;
   const Outcome o = Seam([&] { ran = true; return 0; }, {"--value", "many"});

@@ -16,6 +16,12 @@ target_link_libraries(run_config_test PRIVATE
   hexswarm::agent_node GTest::gtest_main hexswarm::warnings)
 gtest_discover_tests(run_config_test PROPERTIES LABELS unit)
 
+add_executable(discovery_test discovery_test.cc)
+target_compile_definitions(discovery_test PRIVATE HEXSWARM_TEST_QOS_DIR="${HEXSWARM_QOS_DIR}")
+target_link_libraries(discovery_test PRIVATE
+  hexswarm::agent_node GTest::gtest_main hexswarm::warnings)
+gtest_discover_tests(discovery_test PROPERTIES LABELS unit)
+
 add_executable(agent_node_test agent_node_test.cc)
 target_link_libraries(agent_node_test PRIVATE
   hexswarm::agent_node GTest::gtest_main hexswarm::warnings)
@@ -57,6 +63,16 @@ if(HEXSWARM_WITH_FASTDDS AND HEXSWARM_WITH_CYCLONEDDS)
   endforeach()
   add_test(NAME launch_teardown COMMAND launch_test --gtest_filter=LaunchTeardown.*)
   set_tests_properties(launch_teardown PROPERTIES LABELS dds TIMEOUT 120)
+
+  # --discovery across two network namespaces, as across two machines
+  # (root: label drill, skipped with doctor's lines otherwise).
+  foreach(_v fastdds cyclonedds)
+    add_test(NAME two_machines_${_v}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_machines_test.sh
+        $<TARGET_FILE:ground_world> $<TARGET_FILE:drone_agent> ${_v})
+    set_tests_properties(two_machines_${_v} PROPERTIES
+      LABELS drill SKIP_RETURN_CODE 77 TIMEOUT 240)
+  endforeach()
 
   hexswarm_process_test(newcomer_test nlohmann_json::nlohmann_json)
   gtest_discover_tests(newcomer_test PROPERTIES LABELS dds TIMEOUT 180)

@@ -10,7 +10,7 @@ add_executable(vendor_registry_test vendor_registry_test.cc)
 target_compile_definitions(vendor_registry_test PRIVATE
   HEXSWARM_TEST_BUILT_VENDORS="${_built}"
   HEXSWARM_TEST_QOS_DIR="${HEXSWARM_QOS_DIR}"
-  HEXSWARM_TEST_TEMPLATES_DIR="${PROJECT_SOURCE_DIR}/deploy/hosts/templates")
+  HEXSWARM_TEST_TEMPLATES_DIR="${PROJECT_SOURCE_DIR}/qos_profiles/discovery")
 target_link_libraries(vendor_registry_test PRIVATE
   hexswarm::vendor_registry GTest::gtest_main hexswarm::warnings)
 gtest_discover_tests(vendor_registry_test PROPERTIES LABELS unit)

@@ -67,7 +67,7 @@ DdsEndpointConfig MakeRunConfig(const RunNaming& naming, DroneId drone) {
     config.qos.partitions.global = naming.run_name;
     config.qos.partitions.zone_prefix = naming.run_name + "_zone_";
   }
-  config.vendor_files = VendorFiles(naming.qos_dir);
+  config.vendor_files = DiscoveryVendorFiles(naming.qos_dir, naming.discovery);
   return config;
 }
 

@@ -34,6 +34,9 @@ void AddDdsRunFlags(CLI::App* cmd, DdsRunFlags* flags, bool allow_mixed) {
       ->check(CLI::Range(0, kMaxDomainBase));
   cmd->add_option("--run-name", flags->naming.run_name, "partition names of this run");
   cmd->add_option("--qos-dir", flags->naming.qos_dir, "the qos_profiles directory");
+  cmd->add_option_function<std::string>(
+      "--discovery", [flags](const std::string& v) { flags->naming.discovery = ParseDiscovery(v); },
+      kDiscoveryHelp);
   cmd->add_option("--timeout", flags->timeout_s, "give up after this many seconds (0: never)");
   cmd->add_flag("--json", flags->json, "print the metrics as JSON");
   cmd->add_flag("--bench", flags->bench, "print timings, traffic and memory to stderr");

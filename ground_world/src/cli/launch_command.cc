@@ -33,7 +33,8 @@ std::vector<std::string> AgentArgs(const LaunchOptions& o, const std::string& bi
                              "--id",       group.ids,       "--mode",
                              o.dds.mode,   "--domain-base", std::to_string(naming.domain_base),
                              "--run-name", naming.run_name, "--qos-dir",
-                             naming.qos_dir};
+                             naming.qos_dir, "--discovery",
+                             DiscoveryText(naming.discovery)};
   if (!o.scenario.config.empty()) {
     a.push_back("--config");
     a.push_back(o.scenario.config);

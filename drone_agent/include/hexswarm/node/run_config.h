@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hexswarm/core/types.h"
+#include "hexswarm/node/discovery.h"
 #include "hexswarm/transport/dds_endpoint_config.h"
 
 namespace hexswarm {
@@ -25,6 +26,9 @@ struct RunNaming {
   // Empty: the partition names of hexswarm_qos.yaml; else "<run>" and
   // "<run>_zone_", so that runs on the same domains never hear each other.
   std::string run_name;
+  // How participants find each other (--discovery): localhost uses
+  // qos_dir's vendor files, subnet and peers its discovery/ templates.
+  Discovery discovery;
 };
 
 // The environment variable that names the qos_profiles directory.

@@ -30,14 +30,14 @@ struct VendorInfo {
   // The ROS 2 RMW_IMPLEMENTATION names that mean this vendor, comma-separated
   // ("rmw_cyclonedds_cpp"; "" if none).
   std::string rmw;
-  bool HasRmw(const std::string& name) const {
+  bool HasRmw(const std::string& rmw_name) const {
     std::string list = "," + rmw + ",";
-    return !name.empty() && list.find("," + name + ",") != std::string::npos;
+    return !rmw_name.empty() && list.find("," + rmw_name + ",") != std::string::npos;
   }
   // The adapter module: libhexswarm_<name>.so (vendor_adapter.h).
   std::string Module() const { return "libhexswarm_" + name + ".so"; }
   // The host tools' template of config_file for a discovery kind
-  // (deploy/hosts/templates/<config_file>.<discovery>.in).
+  // (qos_profiles/discovery/<config_file>.<discovery>.in; --discovery).
   std::string DiscoveryTemplate(const std::string& discovery) const {
     return config_file + "." + discovery + ".in";
   }
