@@ -11,38 +11,44 @@ namespace {
 struct Flag {
   const char* flag;
   const char* key;
+  const char* type;  // what --help shows: INT, FLOAT, ...
   const char* help;
 };
 
 constexpr Flag kFlags[] = {
-    {"--grid", "grid", "square or hex (default follows the algorithm)"},
-    {"--width", "width", "grid width in cells"},
-    {"--height", "height", "grid height in cells"},
-    {"--subarea", "subarea", "subarea side k (k or kxk)"},
-    {"--drones", "drones", "number of drones"},
-    {"--obstacles", "obstacles", "obstacle density in [0, 1)"},
-    {"--radius", "radius", "short-range radius (cell widths)"},
-    {"--alpha", "alpha", "weight of drones approaching a subarea"},
-    {"--beta", "beta", "weight of a subarea's unexplored share"},
-    {"--mtbf", "mtbf", "mean steps between link failures (0: none)"},
-    {"--mttr", "mttr", "mean steps to repair a link (>= 1)"},
-    {"--seed", "seed", "random seed"},
-    {"--max-steps", "max_steps", "step limit (0: 50 x free cells / drones)"},
-    {"--relay", "relay", "multi-hop relay of map deltas (true/false)"},
+    {"--grid", "grid", "square|hex", "square or hex (default follows the algorithm)"},
+    {"--width", "width", "INT", "grid width in cells"},
+    {"--height", "height", "INT", "grid height in cells"},
+    {"--subarea", "subarea", "k|kxk", "subarea side k (k or kxk)"},
+    {"--drones", "drones", "INT", "number of drones"},
+    {"--obstacles", "obstacles", "FLOAT", "obstacle density in [0, 1)"},
+    {"--radius", "radius", "FLOAT", "short-range radius (cell widths)"},
+    {"--alpha", "alpha", "FLOAT", "weight of drones approaching a subarea"},
+    {"--beta", "beta", "FLOAT", "weight of a subarea's unexplored share"},
+    {"--mtbf", "mtbf", "FLOAT", "mean steps between link failures (0: none)"},
+    {"--mttr", "mttr", "FLOAT", "mean steps to repair a link (>= 1)"},
+    {"--seed", "seed", "UINT", "random seed"},
+    {"--max-steps", "max_steps", "INT", "step limit (0: 50 x free cells / drones)"},
+    {"--relay", "relay", "BOOLEAN", "multi-hop relay of map deltas (true/false)"},
 };
 
 }  // namespace
 
 void AddScenarioFlags(CLI::App* cmd, ScenarioFlags* flags, const AlgorithmTable& algorithms) {
-  cmd->add_option("--config", flags->config, "YAML scenario file");
-  const auto add = [cmd, flags](const char* flag, std::string key, const std::string& help) {
+  cmd->add_option("--config", flags->config, "YAML scenario file")->type_name("FILE");
+  // Values stay text here (the loader checks each against its key), but
+  // --help names what each takes.
+  const auto add = [cmd, flags](const char* flag, std::string key, const char* type,
+                                const std::string& help) {
     cmd->add_option_function<std::string>(
-        flag, [flags, key](const std::string& v) { flags->values[key] = v; }, help);
+           flag, [flags, key](const std::string& v) { flags->values[key] = v; }, help)
+        ->type_name(type);
   };
-  add("--algorithm", "algorithm", algorithms.Names(" or "));
-  for (const Flag& f : kFlags) add(f.flag, f.key, f.help);
+  add("--algorithm", "algorithm", "NAME", algorithms.Names(" or "));
+  for (const Flag& f : kFlags) add(f.flag, f.key, f.type, f.help);
   cmd->add_option("--set", flags->sets,
-                  "any scenario key, as key=value (e.g. --set pso.inertia=0.6)");
+                  "any scenario key, as key=value (e.g. --set pso.inertia=0.6)")
+      ->type_name("KEY=VALUE");
 }
 
 Scenario LoadFromFlags(const ScenarioFlags& flags, const AlgorithmTable& algorithms) {

@@ -8,8 +8,9 @@ add_executable(hexswarm_unit_tests
   scenario_loader_test.cc
   rnn_coordinator_test.cc
   zones_test.cc
+  scenario_flags_test.cc
 )
 target_include_directories(hexswarm_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(hexswarm_unit_tests PRIVATE
-  hexswarm::sim hexswarm::scenario GTest::gtest_main hexswarm::warnings)
+  hexswarm::sim hexswarm::scenario hexswarm::scenario_flags GTest::gtest_main hexswarm::warnings)
 gtest_discover_tests(hexswarm_unit_tests PROPERTIES LABELS unit)
