@@ -3,6 +3,7 @@ add_subdirectory(app)
 add_subdirectory(vendors)  # first: its test vendor joins the loops below
 add_subdirectory(unit)
 add_subdirectory(integration)
+add_subdirectory(sweep)
 add_subdirectory(algorithms)
 add_subdirectory(transport)
 add_subdirectory(launch)

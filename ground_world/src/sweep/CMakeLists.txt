@@ -1,5 +1,6 @@
 # The sweep: grid search over Table 1, held-out evaluation, shards, figures.
 add_library(hexswarm_sweep
+  csv.cc
   sweep_preset.cc
   sweep_record.cc
   sweep_plan.cc

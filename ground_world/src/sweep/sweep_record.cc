@@ -1,10 +1,10 @@
 #include "hexswarm/sweep/sweep_record.h"
 
 #include <cstdio>
-#include <sstream>
 #include <tuple>
 
 #include "hexswarm/core/errors.h"
+#include "hexswarm/sweep/csv.h"
 
 namespace hexswarm::sweep {
 namespace {
@@ -12,15 +12,6 @@ namespace {
 std::string Num(double v) { return FormatNumber(v); }
 
 std::string Opt(const std::optional<double>& v) { return v ? Num(*v) : ""; }
-
-std::vector<std::string> Split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) out.push_back(field);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
 
 int Column(const std::string& name) {
   const auto& cols = CsvColumns();
@@ -71,9 +62,7 @@ const std::vector<std::string>& CsvColumns() {
 }
 
 std::string CsvHeader() {
-  std::string h;
-  for (const auto& c : CsvColumns()) h += (h.empty() ? "" : ",") + c;
-  return h;
+  return CsvRecord(CsvColumns());
 }
 
 std::string FormatRow(const SweepPreset& preset, const RunSpec& run,
@@ -104,9 +93,7 @@ std::string FormatRow(const SweepPreset& preset, const RunSpec& run,
       std::to_string(m.traffic.dropped_messages), std::to_string(m.link_failures),
       std::to_string(m.link_down_steps), std::to_string(m.refused_moves),
       HashToString(m.trajectory_hash), scenario_text};
-  std::string line;
-  for (std::size_t i = 0; i < f.size(); ++i) line += (i ? "," : "") + f[i];
-  return line;
+  return CsvRecord(f);
 }
 
 bool ParseRow(const std::string& line, RunRow* row) {
@@ -114,8 +101,9 @@ bool ParseRow(const std::string& line, RunRow* row) {
                    kPhase = Column("phase"), kParam = Column("param_id"),
                    kSeed = Column("seed"), kFinished = Column("finished"),
                    kFree = Column("free_cells"), kRedundant = Column("redundant_visits");
-  const auto f = Split(line);
-  if (f.size() != CsvColumns().size() || f[0] == "key") return false;
+  const auto fields = ParseCsvRecord(line);
+  if (!fields || fields->size() != CsvColumns().size() || (*fields)[0] == "key") return false;
+  const std::vector<std::string>& f = *fields;
   try {
     row->key = f[kKey];
     row->run.cell = std::stoi(f[kCell]);
