@@ -22,11 +22,10 @@ find_package(fmt REQUIRED)
 # The DDS vendors are optional; see cmake/HexswarmDds.cmake.
 include(cmake/HexswarmDds.cmake)
 
-# Lowest first: the agent's core and transports, the scenario and the
-# programs' entry seam both binaries stand on, then the world.
+# Lowest first: the agent's core, transports, the scenario and the programs'
+# entry seam (drone_agent/scenario, drone_agent/app: both binaries stand on
+# them), then the world.
 add_subdirectory(drone_agent)
-add_subdirectory(scenario)
-add_subdirectory(app)
 add_subdirectory(ground_world)
 
 if(HEXSWARM_BUILD_TESTS)

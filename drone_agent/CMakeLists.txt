@@ -51,6 +51,12 @@ target_link_libraries(hexswarm_agent_node
   PUBLIC hexswarm::core hexswarm::qos
   PRIVATE hexswarm::vendor_registry hexswarm::warnings)
 
+# The scenario (struct, validating loader, flags) and what every program
+# shares around its work (entry seam, stop token, progress, version,
+# processes): both binaries stand on them.
+add_subdirectory(scenario)
+add_subdirectory(app)
+
 # One drone as its own process, the vendor chosen at run time.
 add_executable(drone_agent src/agent_main.cc)
 target_link_libraries(drone_agent PRIVATE
