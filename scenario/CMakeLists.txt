@@ -4,6 +4,7 @@
 
 add_library(hexswarm_scenario
   src/scenario.cc
+  src/scenario_fingerprint.cc
   src/scenario_loader.cc
 )
 add_library(hexswarm::scenario ALIAS hexswarm_scenario)

@@ -6,6 +6,7 @@ add_executable(hexswarm_unit_tests
   world_test.cc
   link_failures_test.cc
   scenario_loader_test.cc
+  scenario_fingerprint_test.cc
   rnn_coordinator_test.cc
   zones_test.cc
 )
