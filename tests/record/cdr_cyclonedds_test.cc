@@ -58,7 +58,7 @@ TEST(CdrCycloneStream, EveryMessageBodyIsCyclones) {
   for (const auto& t : testing::VendorTicks()) ExpectSameBody<hexswarm_msg_Tick>(t);
   for (const auto& o : testing::VendorObservations()) ExpectSameBody<hexswarm_msg_Observation>(o);
   ExpectSameBody<hexswarm_msg_Move>(testing::SampleMove());
-  ExpectSameBody<hexswarm_msg_Heartbeat>(testing::SampleHeartbeat());
+  for (const auto& h : testing::VendorHeartbeats()) ExpectSameBody<hexswarm_msg_Heartbeat>(h);
 }
 
 // One participant on a domain of this test's own; a writer and a reader of
@@ -130,7 +130,7 @@ TEST_F(CdrCycloneLoopback, EverySampleIsOurBytesPaddedToFour) {
   for (const auto& t : testing::VendorTicks()) ExpectSameBytes<hexswarm_msg_Tick>(t);
   for (const auto& o : testing::VendorObservations()) ExpectSameBytes<hexswarm_msg_Observation>(o);
   ExpectSameBytes<hexswarm_msg_Move>(testing::SampleMove());
-  ExpectSameBytes<hexswarm_msg_Heartbeat>(testing::SampleHeartbeat());
+  for (const auto& h : testing::VendorHeartbeats()) ExpectSameBytes<hexswarm_msg_Heartbeat>(h);
 }
 
 }  // namespace

@@ -53,7 +53,9 @@ TEST(CdrFastDds, WorldMessageBytesAreFastDdss) {
     ExpectSameBytes<msg::Observation, msg::ObservationPubSubType>(o);
   }
   ExpectSameBytes<msg::Move, msg::MovePubSubType>(testing::SampleMove());
-  ExpectSameBytes<msg::Heartbeat, msg::HeartbeatPubSubType>(testing::SampleHeartbeat());
+  for (const auto& h : testing::VendorHeartbeats()) {
+    ExpectSameBytes<msg::Heartbeat, msg::HeartbeatPubSubType>(h);
+  }
 }
 
 }  // namespace

@@ -13,8 +13,11 @@ namespace {
 using Bytes = std::vector<std::uint8_t>;
 
 TEST(Cdr, HeartbeatLayout) {
-  EXPECT_EQ(Encode(hexswarm::testing::SampleHeartbeat()),
-            (Bytes{0, 1, 0, 0, 3, 0, 0, 0, 77, 0, 0, 0, 4}));
+  // drone, step, state, 7 bytes of padding (the hash is aligned to 8), the
+  // hash, then the scenario text: its length with the NUL, its bytes, the NUL.
+  const Heartbeat h{3, 77, AgentState::kFailed, 0x0102030405060708ULL, "w=1"};
+  EXPECT_EQ(Encode(h), (Bytes{0, 1, 0, 0, 3, 0, 0, 0, 77, 0, 0, 0, 4, 0, 0, 0, 0, 0, 0, 0, 8, 7,
+                              6, 5, 4, 3, 2, 1, 4, 0, 0, 0, 'w', '=', '1', 0}));
 }
 
 TEST(Cdr, ObservationLayout) {
@@ -47,8 +50,11 @@ TEST(Cdr, MoveAlignsItsUint64ToEight) {
 
 TEST(Cdr, TickStartsWithItsUint64) {
   const Bytes b = Encode(hexswarm::testing::SampleTick(2));
-  ASSERT_EQ(b.size(), 4u + 8 + 4 + 4 + 2 * 24);
+  // run_id, step, the sequence, and an empty reason (length 1: the NUL).
+  ASSERT_EQ(b.size(), 4u + 8 + 4 + 4 + 2 * 24 + 4 + 1);
   EXPECT_EQ(b[4], 0xFE);  // run_id = 2^64 - 2
+  EXPECT_EQ(b[4 + 8 + 4 + 4 + 2 * 24], 1);
+  EXPECT_EQ(b.back(), 0);
 }
 
 template <typename T>
@@ -69,6 +75,7 @@ TEST(Cdr, EveryMessageRoundTripsAndEveryTruncationIsRefused) {
   ExpectRoundTrip(hexswarm::testing::SampleObservation());
   ExpectRoundTrip(hexswarm::testing::SampleMove());
   ExpectRoundTrip(hexswarm::testing::SampleHeartbeat());
+  ExpectRoundTrip(hexswarm::testing::SampleRunOverTick());
 }
 
 TEST(Cdr, BoundsAreEnforcedBothWays) {
@@ -91,6 +98,33 @@ TEST(Cdr, BoundsAreEnforcedBothWays) {
   }
 }
 
+TEST(Cdr, TextBoundsAreEnforcedBothWays) {
+  Heartbeat h = hexswarm::testing::SampleHeartbeat();
+  h.scenario = hexswarm::testing::LongestText();
+  EXPECT_TRUE(Decode<Heartbeat>(Encode(h)) == h);
+  h.scenario += "k";
+  EXPECT_THROW(Encode(h), CdrError);
+  h.scenario = std::string("a\0b", 3);
+  EXPECT_THROW(Encode(h), CdrError);
+  // The text's length field: over the bound, zero (no NUL), and a text not
+  // ended by its NUL.
+  const Heartbeat plain{3, 77, AgentState::kFailed, 1, "w=1"};
+  const std::size_t length_at = 4 + 24;  // after the hash
+  Bytes b = Encode(plain);
+  b[length_at] = 0x02;
+  b[length_at + 1] = 0x10;  // 4098: 4097 bytes and the NUL
+  EXPECT_THROW(Decode<Heartbeat>(b), CdrError);
+  b = Encode(plain);
+  b[length_at] = 0;
+  EXPECT_THROW(Decode<Heartbeat>(b), CdrError);
+  b = Encode(plain);
+  b.back() = 'x';
+  EXPECT_THROW(Decode<Heartbeat>(b), CdrError);
+  b = Encode(plain);
+  b[length_at + 5] = 0;  // a NUL inside the text
+  EXPECT_THROW(Decode<Heartbeat>(b), CdrError);
+}
+
 TEST(Cdr, RefusesForeignEncapsulationsBadBooleansAndTrailingBytes) {
   Bytes b = Encode(hexswarm::testing::SampleObservation());
   Bytes xcdr2 = b;
@@ -107,11 +141,14 @@ TEST(Cdr, RefusesForeignEncapsulationsBadBooleansAndTrailingBytes) {
 }
 
 TEST(Cdr, DecodesBigEndian) {
-  const Bytes be{0, 0, 0, 0, 0, 0, 0, 3, 0, 0, 0, 77, 2};
+  const Bytes be{0, 0, 0, 0, 0, 0, 0, 3, 0, 0, 0, 77, 2, 0, 0, 0, 0, 0, 0, 0, 1, 2,
+                 3, 4, 5, 6, 7, 8, 0, 0, 0, 4, 'w', '=', '1', 0};
   const Heartbeat h = Decode<Heartbeat>(be);
   EXPECT_EQ(h.drone, 3);
   EXPECT_EQ(h.step, 77);
   EXPECT_EQ(h.state, AgentState::kRunning);
+  EXPECT_EQ(h.scenario_hash, 0x0102030405060708ULL);
+  EXPECT_EQ(h.scenario, "w=1");
 }
 
 TEST(Cdr, IdlTextIsTheRepositorysIdl) {

@@ -19,7 +19,17 @@ inline std::vector<MapDelta> VendorMapDeltas() {
   return {SampleMapDelta(0), SampleMapDelta(1), SampleMapDelta(2), SampleMapDelta(1000), plain};
 }
 
-inline std::vector<Tick> VendorTicks() { return {SampleTick(0), SampleTick(1), SampleTick(200)}; }
+inline std::vector<Tick> VendorTicks() {
+  Tick longest = SampleTick(3);
+  longest.reason = LongestText();
+  return {SampleTick(0), SampleTick(1), SampleTick(200), SampleRunOverTick(), longest};
+}
+
+inline std::vector<Heartbeat> VendorHeartbeats() {
+  Heartbeat longest = SampleHeartbeat();
+  longest.scenario = LongestText();
+  return {SampleHeartbeat(), Heartbeat{0, 0, AgentState::kReady}, longest};
+}
 
 inline std::vector<Observation> VendorObservations() {
   return {SampleObservation(), Observation{0, 0, 0, 0, true}};

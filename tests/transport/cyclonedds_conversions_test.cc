@@ -57,5 +57,22 @@ TEST(CycloneDdsConversions, WorldMessagesRoundTrip) {
               testing::SampleHeartbeat());
 }
 
+TEST(CycloneDdsConversions, TextsRoundTripUpToTheirBound) {
+  const Tick over = testing::SampleRunOverTick();
+  EXPECT_TRUE((RoundTrip<Tick, hexswarm_msg_Tick>(over)) == over);
+  Tick longest = over;
+  longest.reason = testing::LongestText();
+  EXPECT_TRUE((RoundTrip<Tick, hexswarm_msg_Tick>(longest)) == longest);
+  longest.reason += "k";
+  EXPECT_THROW((RoundTrip<Tick, hexswarm_msg_Tick>(longest)), TransportError);
+  Heartbeat beat = testing::SampleHeartbeat();
+  beat.scenario = testing::LongestText();
+  EXPECT_TRUE((RoundTrip<Heartbeat, hexswarm_msg_Heartbeat>(beat)) == beat);
+  beat.scenario += "k";
+  EXPECT_THROW((RoundTrip<Heartbeat, hexswarm_msg_Heartbeat>(beat)), TransportError);
+  beat.scenario = std::string("a\0b", 3);
+  EXPECT_THROW((RoundTrip<Heartbeat, hexswarm_msg_Heartbeat>(beat)), TransportError);
+}
+
 }  // namespace
 }  // namespace hexswarm::cyclonedds

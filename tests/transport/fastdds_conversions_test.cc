@@ -55,5 +55,22 @@ TEST(FastDdsConversions, WorldMessagesRoundTrip) {
               testing::SampleHeartbeat());
 }
 
+TEST(FastDdsConversions, TextsRoundTripUpToTheirBound) {
+  const Tick over = testing::SampleRunOverTick();
+  EXPECT_TRUE((RoundTrip<Tick, msg::Tick>(over)) == over);
+  Tick longest = over;
+  longest.reason = testing::LongestText();
+  EXPECT_TRUE((RoundTrip<Tick, msg::Tick>(longest)) == longest);
+  longest.reason += "k";
+  EXPECT_THROW((RoundTrip<Tick, msg::Tick>(longest)), TransportError);
+  Heartbeat beat = testing::SampleHeartbeat();
+  beat.scenario = testing::LongestText();
+  EXPECT_TRUE((RoundTrip<Heartbeat, msg::Heartbeat>(beat)) == beat);
+  beat.scenario += "k";
+  EXPECT_THROW((RoundTrip<Heartbeat, msg::Heartbeat>(beat)), TransportError);
+  beat.scenario = std::string("a\0b", 3);
+  EXPECT_THROW((RoundTrip<Heartbeat, msg::Heartbeat>(beat)), TransportError);
+}
+
 }  // namespace
 }  // namespace hexswarm::fastdds

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <string>
 
 #include "hexswarm/core/messages.h"
 #include "hexswarm/transport/world_link.h"
@@ -57,7 +58,17 @@ inline MoveReport SampleMove() {
                     (1ULL << 40) + 3};
 }
 
-inline Heartbeat SampleHeartbeat() { return Heartbeat{3, 77, AgentState::kFailed}; }
+inline Heartbeat SampleHeartbeat() {
+  return Heartbeat{3, 77, AgentState::kFailed, 0x8000000000000001ULL, "seed=3\nwidth=16"};
+}
+
+// The tick that ends a run the world refused, with its reason.
+inline Tick SampleRunOverTick() {
+  return Tick{7, std::numeric_limits<Step>::max(), {}, "drone 2 runs another scenario: width 20 (world: 16)"};
+}
+
+// A text as long as the IDL allows.
+inline std::string LongestText() { return std::string(kMaxTextLength, 'k'); }
 
 }  // namespace hexswarm::testing
 

@@ -1,4 +1,7 @@
 #include "cdr_stream.h"
+
+#include <string>
+
 #include "hexswarm/record/idl_text.h"
 
 namespace hexswarm::cdr {
@@ -10,6 +13,19 @@ CdrWriter::CdrWriter(std::vector<std::uint8_t>* out) : out_(out) {
 void CdrWriter::Put(std::uint64_t v, std::size_t n) {
   while ((out_->size() - kEncapsulation) % n != 0) out_->push_back(0);
   for (std::size_t i = 0; i < n; ++i) out_->push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+}
+
+void CdrWriter::String(const std::string& v, std::size_t bound, const char* what) {
+  if (v.size() > bound || v.find('\0') != std::string::npos) {
+    throw CdrError(0,
+                   std::string(what) + " of " + std::to_string(v.size()) +
+                       " bytes exceeds the IDL bound " + std::to_string(bound) +
+                       " or holds a NUL byte",
+                   ExitCode::kFailure);
+  }
+  U32(static_cast<std::uint32_t>(v.size() + 1));
+  out_->insert(out_->end(), v.begin(), v.end());
+  out_->push_back(0);
 }
 
 CdrReader::CdrReader(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {
@@ -64,6 +80,23 @@ std::uint32_t CdrReader::SequenceLength(std::size_t bound, std::size_t element_s
   return n;
 }
 
+void CdrReader::String(std::string& v, std::size_t bound, const char* what) {
+  const std::size_t at = pos_;
+  std::uint32_t n = 0;
+  U32(n);
+  if (n == 0 || n - 1 > bound) {
+    throw CdrError(at, std::string(what) + " of length " + std::to_string(n) +
+                           " (with its NUL) is not within the IDL bound " + std::to_string(bound));
+  }
+  if (size_ - pos_ < n) throw CdrError(at, std::string(what) + " does not fit in the payload");
+  const auto* begin = reinterpret_cast<const char*>(data_ + pos_);
+  if (begin[n - 1] != '\0' || std::char_traits<char>::find(begin, n - 1, '\0') != nullptr) {
+    throw CdrError(at, std::string(what) + " is not one text ended by a NUL");
+  }
+  v.assign(begin, n - 1);
+  pos_ += n;
+}
+
 void CdrReader::Finish() const {
   if (size_ - pos_ > 3) {
     throw CdrError(pos_, std::to_string(size_ - pos_) + " bytes after the last field");
@@ -115,6 +148,7 @@ void Fields(Io& io, typename Io::template Ref<Tick>& m) {
   io.U64(m.run_id);
   io.I32(m.step);
   io.Sequence(m.sent, kMaxDrones, 24, "Tick.sent", [&io](auto& s) { Fields<Io>(io, s); });
+  io.String(m.reason, kMaxTextLength, "Tick.reason");
 }
 
 template <typename Io>
@@ -143,6 +177,8 @@ void Fields(Io& io, typename Io::template Ref<Heartbeat>& m) {
   io.I32(m.drone);
   io.I32(m.step);
   io.Enum8(m.state);
+  io.U64(m.scenario_hash);
+  io.String(m.scenario, kMaxTextLength, "Heartbeat.scenario");
 }
 
 template <typename T>
@@ -168,7 +204,7 @@ void Encode(const MapDelta& m, std::vector<std::uint8_t>* out) {
 }
 void Encode(const Intent& m, std::vector<std::uint8_t>* out) { EncodeAny(m, out); }
 void Encode(const Tick& m, std::vector<std::uint8_t>* out) {
-  out->reserve(kEncapsulation + 16 + 24 * m.sent.size());
+  out->reserve(kEncapsulation + 24 + 24 * m.sent.size() + m.reason.size());
   EncodeAny(m, out);
 }
 void Encode(const Observation& m, std::vector<std::uint8_t>* out) { EncodeAny(m, out); }

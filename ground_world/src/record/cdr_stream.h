@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "hexswarm/record/cdr.h"
@@ -45,6 +46,8 @@ class CdrWriter {
     U32(static_cast<std::uint32_t>(v.size()));
     for (const T& e : v) element(e);
   }
+  // A bounded string: its length with the NUL, its bytes, the NUL.
+  void String(const std::string& v, std::size_t bound, const char* what);
 
  private:
   void Put(std::uint64_t v, std::size_t n);
@@ -75,6 +78,8 @@ class CdrReader {
     v.resize(SequenceLength(bound, element_size, what));
     for (T& e : v) element(e);
   }
+  // At most `bound` bytes before the NUL that must end it.
+  void String(std::string& v, std::size_t bound, const char* what);
   // Only alignment padding may follow the last field.
   void Finish() const;
 

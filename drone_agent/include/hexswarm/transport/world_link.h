@@ -2,7 +2,9 @@
 //
 // World -> agents: Tick (a step starts, with what every drone published in the
 // previous step) and Observation (per drone). Agents -> world: MoveReport (the
-// decision, with what the drone published this step) and Heartbeat.
+// decision, with what the drone published this step) and Heartbeat (with the
+// scenario the agent runs: the world refuses an agent of another scenario,
+// ending the run with a run-over Tick that says why).
 //
 // Over DDS these topics live on the control domain (DomainIds::control), apart
 // from the radio domains, so that fault drills can cut the drones' radio
@@ -16,6 +18,7 @@
 #define HEXSWARM_TRANSPORT_WORLD_LINK_H_
 
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -48,12 +51,19 @@ struct SentCount {
 // The step of the Tick with which the world ends a run: every agent exits.
 inline constexpr Step kRunOverStep = std::numeric_limits<Step>::max();
 
+// The longest text a message carries (the IDL's MAX_TEXT_LENGTH).
+inline constexpr std::size_t kMaxTextLength = 4096;
+
 struct Tick {
   std::uint64_t run_id = 0;
   Step step = 0;
   std::vector<SentCount> sent;  // what each drone published during step - 1
+  // The run-over tick of a run the world ended early (e.g. it refused an
+  // agent's scenario): why, at most kMaxTextLength bytes; empty otherwise.
+  std::string reason{};
   friend bool operator==(const Tick& a, const Tick& b) {
-    return a.run_id == b.run_id && a.step == b.step && a.sent == b.sent;
+    return a.run_id == b.run_id && a.step == b.step && a.sent == b.sent &&
+           a.reason == b.reason;
   }
 };
 
@@ -83,8 +93,14 @@ struct Heartbeat {
   DroneId drone = -1;
   Step step = 0;
   AgentState state = AgentState::kStarting;
+  // The scenario the agent runs, so that the world refuses another one: its
+  // canonical text (at most kMaxTextLength bytes) and that text's hash
+  // (hexswarm/scenario/scenario_fingerprint.h makes both).
+  std::uint64_t scenario_hash = 0;
+  std::string scenario{};
   friend bool operator==(const Heartbeat& a, const Heartbeat& b) {
-    return a.drone == b.drone && a.step == b.step && a.state == b.state;
+    return a.drone == b.drone && a.step == b.step && a.state == b.state &&
+           a.scenario_hash == b.scenario_hash && a.scenario == b.scenario;
   }
 };
 

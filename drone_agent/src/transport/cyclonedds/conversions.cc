@@ -1,5 +1,6 @@
 #include "transport/cyclonedds/conversions.h"
 
+#include <cstring>
 #include <string>
 
 #include "hexswarm/core/errors.h"
@@ -12,6 +13,20 @@ void CheckBound(std::size_t size, std::uint32_t bound, const char* what) {
     throw TransportError(std::string("cyclonedds: ") + what + " has " + std::to_string(size) +
                          " entries, more than the IDL bound " + std::to_string(bound));
   }
+}
+
+// Copies a text into a string<MAX_TEXT_LENGTH> (a char array of the bound
+// plus its NUL).
+template <std::size_t N>
+void CopyText(const std::string& text, char (&out)[N], const char* what) {
+  static_assert(N == hexswarm_msg_MAX_TEXT_LENGTH + 1, "string<MAX_TEXT_LENGTH>");
+  if (text.size() > hexswarm_msg_MAX_TEXT_LENGTH || text.find('\0') != std::string::npos) {
+    throw TransportError(std::string("cyclonedds: ") + what + " of " +
+                         std::to_string(text.size()) + " bytes is longer than the IDL bound " +
+                         std::to_string(hexswarm_msg_MAX_TEXT_LENGTH) + " or holds a NUL byte");
+  }
+  std::memcpy(out, text.data(), text.size());
+  out[text.size()] = '\0';
 }
 
 hexswarm_msg_SentCount ToWire(const SentCount& in) {
@@ -100,6 +115,7 @@ void ToWire(const Tick& in, hexswarm_msg_Tick* out, WireStorage* storage) {
   storage->sent.clear();
   for (const auto& s : in.sent) storage->sent.push_back(ToWire(s));
   Borrow(storage->sent, &out->sent);
+  CopyText(in.reason, out->reason, "tick reason");
 }
 
 Tick FromWire(const hexswarm_msg_Tick& in) {
@@ -108,6 +124,7 @@ Tick FromWire(const hexswarm_msg_Tick& in) {
   out.step = in.step;
   out.sent.reserve(in.sent._length);
   for (std::uint32_t i = 0; i < in.sent._length; ++i) out.sent.push_back(FromWire(in.sent._buffer[i]));
+  out.reason.assign(in.reason, strnlen(in.reason, sizeof in.reason));
   return out;
 }
 
@@ -142,10 +159,13 @@ void ToWire(const Heartbeat& in, hexswarm_msg_Heartbeat* out, WireStorage* /*sto
   out->drone = in.drone;
   out->step = in.step;
   out->state = static_cast<std::uint8_t>(in.state);
+  out->scenario_hash = in.scenario_hash;
+  CopyText(in.scenario, out->scenario, "heartbeat scenario");
 }
 
 Heartbeat FromWire(const hexswarm_msg_Heartbeat& in) {
-  return Heartbeat{in.drone, in.step, static_cast<AgentState>(in.state)};
+  return Heartbeat{in.drone, in.step, static_cast<AgentState>(in.state), in.scenario_hash,
+                   std::string(in.scenario, strnlen(in.scenario, sizeof in.scenario))};
 }
 
 }  // namespace hexswarm::cyclonedds

@@ -14,6 +14,15 @@ void CheckBound(std::size_t size, std::uint32_t bound, const char* what) {
   }
 }
 
+// A text for a string<MAX_TEXT_LENGTH> (fixed_string would cut it silently).
+void CheckText(const std::string& text, const char* what) {
+  if (text.size() > msg::MAX_TEXT_LENGTH || text.find('\0') != std::string::npos) {
+    throw TransportError(std::string("fastdds: ") + what + " of " + std::to_string(text.size()) +
+                         " bytes is longer than the IDL bound " +
+                         std::to_string(msg::MAX_TEXT_LENGTH) + " or holds a NUL byte");
+  }
+}
+
 void ToWire(const SentCount& in, msg::SentCount* out) {
   out->drone(in.drone);
   out->zone(in.zone);
@@ -94,6 +103,8 @@ void ToWire(const Tick& in, msg::Tick* out) {
   auto& sent = out->sent();
   sent.resize(in.sent.size());
   for (std::size_t i = 0; i < in.sent.size(); ++i) ToWire(in.sent[i], &sent[i]);
+  CheckText(in.reason, "tick reason");
+  out->reason(in.reason);
 }
 
 Tick FromWire(const msg::Tick& in) {
@@ -102,6 +113,7 @@ Tick FromWire(const msg::Tick& in) {
   out.step = in.step();
   out.sent.reserve(in.sent().size());
   for (const auto& s : in.sent()) out.sent.push_back(FromWire(s));
+  out.reason = in.reason().to_string();
   return out;
 }
 
@@ -136,10 +148,14 @@ void ToWire(const Heartbeat& in, msg::Heartbeat* out) {
   out->drone(in.drone);
   out->step(in.step);
   out->state(static_cast<std::uint8_t>(in.state));
+  out->scenario_hash(in.scenario_hash);
+  CheckText(in.scenario, "heartbeat scenario");
+  out->scenario(in.scenario);
 }
 
 Heartbeat FromWire(const msg::Heartbeat& in) {
-  return Heartbeat{in.drone(), in.step(), static_cast<AgentState>(in.state())};
+  return Heartbeat{in.drone(), in.step(), static_cast<AgentState>(in.state()),
+                   in.scenario_hash(), in.scenario().to_string()};
 }
 
 }  // namespace hexswarm::fastdds

@@ -23,9 +23,10 @@
 
 namespace hexswarm::cdr {
 
-// The IDL bounds (MAX_CELLS_PER_DELTA, MAX_DRONES).
+// The IDL bounds (MAX_CELLS_PER_DELTA, MAX_DRONES, MAX_TEXT_LENGTH).
 inline constexpr std::size_t kMaxCellsPerDelta = 16384;
 inline constexpr std::size_t kMaxDrones = 1024;
+inline constexpr std::size_t kMaxTextLength = hexswarm::kMaxTextLength;
 
 inline constexpr char kMessageEncoding[] = "cdr";
 inline constexpr char kSchemaEncoding[] = "omgidl";
@@ -60,7 +61,8 @@ std::vector<std::uint8_t> Encode(const T& m) {
 
 // Decodes a serialized payload (little or big endian encapsulation; up to 3
 // bytes of trailing padding). Values are copied as they are, as the vendor
-// adapters do; structure is checked (bounds, lengths, booleans 0 or 1).
+// adapters do; structure is checked (bounds, lengths, booleans 0 or 1,
+// texts ended by their NUL).
 template <typename T>
 T Decode(const std::uint8_t* data, std::size_t size);
 template <>
