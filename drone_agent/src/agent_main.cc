@@ -22,6 +22,7 @@
 #include "hexswarm/core/grid.h"
 #include "hexswarm/node/agent_node.h"
 #include "hexswarm/node/run_config.h"
+#include "hexswarm/scenario/scenario_fingerprint.h"
 #include "hexswarm/scenario/scenario_flags.h"
 #include "hexswarm/transport/transport_factory.h"
 
@@ -44,6 +45,9 @@ int RunOne(const AgentFlags& flags, const hexswarm::Scenario& scenario, const he
   hexswarm::AgentNodeOptions options;
   options.mode = hexswarm::ParseRunMode(flags.mode);
   options.rejoin = flags.rejoin;
+  const hexswarm::ScenarioFingerprint fingerprint = hexswarm::FingerprintOf(scenario);
+  options.scenario_hash = fingerprint.hash;
+  options.scenario = fingerprint.text;
   const hexswarm::DdsEndpointConfig config = hexswarm::MakeRunConfig(flags.naming, id);
   auto transport = hexswarm::CreateSwarmTransport(vendor, config);
   auto link = hexswarm::CreateAgentWorldLink(vendor, config);
@@ -62,6 +66,7 @@ int RunOne(const AgentFlags& flags, const hexswarm::Scenario& scenario, const he
   switch (r.end) {
     case hexswarm::AgentNodeResult::End::kRunOver: return hexswarm::ExitCode::kOk;
     case hexswarm::AgentNodeResult::End::kTimeout: return hexswarm::ExitCode::kFailure;
+    case hexswarm::AgentNodeResult::End::kEndedByWorld: return hexswarm::ExitCode::kFailure;
     case hexswarm::AgentNodeResult::End::kStopped: break;
   }
   return hexswarm::InterruptedError::ExitCodeFor(stop.signal());

@@ -1,4 +1,5 @@
-# Launcher tests: the world and drone_agent processes over DDS (label `dds`),
+# Launcher tests: the world and drone_agent processes over DDS (label `dds`;
+# the scenario mismatch also `integration`),
 # and the agent node's start and message gathering (label `unit`).
 
 add_library(hexswarm_launch_test_support STATIC launch_support.cc)
@@ -68,4 +69,22 @@ if(HEXSWARM_WITH_FASTDDS AND HEXSWARM_WITH_CYCLONEDDS)
     hexswarm::transport_dds nlohmann_json::nlohmann_json)
   add_test(NAME rogue_input COMMAND rogue_test)
   set_tests_properties(rogue_input PROPERTIES LABELS dds TIMEOUT 180)
+endif()
+
+# A world and an agent of different scenarios, on every vendor built.
+get_property(_project_vendors GLOBAL PROPERTY HEXSWARM_PROJECT_VENDORS)
+set(_built_vendors)
+foreach(_v IN LISTS _project_vendors)
+  string(TOUPPER ${_v} _up)
+  if(HEXSWARM_WITH_${_up})
+    list(APPEND _built_vendors ${_v})
+  endif()
+endforeach()
+if(_built_vendors)
+  hexswarm_process_test(scenario_mismatch_test hexswarm::vendor_registry)
+  foreach(_v IN LISTS _built_vendors)
+    add_test(NAME scenario_mismatch_${_v} COMMAND scenario_mismatch_test
+      --gtest_filter=Vendors/ScenarioMismatch.*/${_v})
+    set_tests_properties(scenario_mismatch_${_v} PROPERTIES LABELS "integration;dds" TIMEOUT 180)
+  endforeach()
 endif()

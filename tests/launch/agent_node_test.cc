@@ -1,6 +1,8 @@
 // AgentNode's start, over fakes (no DDS, no world): a drone that finds its
 // first observation before any tick sets up that neighbourhood (with the
 // zones ahead) before it says it is ready; a rejoining drone does not wait.
+// Its heartbeats say which scenario it runs, and a run the world ends with a
+// reason (it refused a scenario) ends the node with that reason.
 #include <atomic>
 #include <chrono>
 #include <optional>
@@ -41,14 +43,14 @@ class RecordingTransport final : public SwarmTransport {
 };
 
 // Holds one observation of step 0 from the start; after the first
-// heartbeat, every tick asked for is the end of the run.
+// heartbeat, every tick asked for is the end of the run (with `end_reason`).
 class FakeLink final : public AgentWorldLink {
  public:
-  FakeLink(Events* events, std::optional<Observation> first)
-      : events_(events), pending_(std::move(first)) {}
+  FakeLink(Events* events, std::optional<Observation> first, std::string end_reason)
+      : events_(events), pending_(std::move(first)), end_reason_(std::move(end_reason)) {}
   std::optional<Tick> WaitForTick(Step, milliseconds) override {
     if (!beaten_) return std::nullopt;
-    return Tick{1, kRunOverStep, {}};
+    return Tick{1, kRunOverStep, {}, end_reason_};
   }
   std::optional<Observation> WaitForObservation(Step step, milliseconds) override {
     if (pending_ && pending_->step == step) return std::exchange(pending_, std::nullopt);
@@ -62,27 +64,32 @@ class FakeLink final : public AgentWorldLink {
   void PublishMove(const MoveReport&) override {}
   void PublishHeartbeat(const Heartbeat& h) override {
     beaten_ = true;
+    beats.push_back(h);
     events_->push_back("beat " + std::to_string(static_cast<int>(h.state)));
   }
   std::string Implementation() const override { return "fake"; }
+  std::vector<Heartbeat> beats;
 
  private:
   Events* events_;
   std::optional<Observation> pending_;
+  std::string end_reason_;
   bool beaten_ = false;
 };
 
 class AgentNodeStart : public ::testing::Test {
  protected:
-  AgentNodeResult RunWith(std::optional<Observation> first, bool rejoin) {
+  AgentNodeResult RunWith(std::optional<Observation> first, bool rejoin,
+                          AgentNodeOptions options = {}, const std::string& end_reason = "") {
     AgentParams params;
     params.radius = 4;  // zones of side 5: 6 x 6 of them
-    AgentNodeOptions options;
     options.rejoin = rejoin;
-    FakeLink link(&events_, std::move(first));
+    FakeLink link(&events_, std::move(first), end_reason);
     AgentNode node(grid_, params, 0, 2, 1, &transport_, &link, options, nullptr);
     const std::atomic<bool> stop{false};
-    return node.Run(stop);
+    const AgentNodeResult r = node.Run(stop);
+    beats_ = link.beats;
+    return r;
   }
   // A cell two moves from the border of its zone.
   CellIndex NearBorder() const {
@@ -98,8 +105,11 @@ class AgentNodeStart : public ::testing::Test {
 
   const Grid grid_{GridSpec{GridKind::kSquare, 30, 30, 3}};
   Events events_;
+  std::vector<Heartbeat> beats_;
   RecordingTransport transport_{&events_};
 };
+
+std::string Beat(AgentState state) { return "beat " + std::to_string(static_cast<int>(state)); }
 
 TEST_F(AgentNodeStart, FirstObservationSetsTheNeighbourhoodBeforeReady) {
   const CellIndex start = NearBorder();
@@ -136,6 +146,37 @@ TEST_F(AgentNodeStart, NoEarlyObservationStillStarts) {
   EXPECT_EQ(r.end, AgentNodeResult::End::kRunOver);
   ASSERT_FALSE(events_.empty());
   EXPECT_EQ(events_[0], "beat " + std::to_string(static_cast<int>(AgentState::kReady)));
+}
+
+TEST_F(AgentNodeStart, HeartbeatsSayWhichScenarioTheDroneRuns) {
+  AgentNodeOptions options;
+  options.scenario_hash = 0x1234;
+  options.scenario = "seed=3\nwidth=30";
+  EXPECT_EQ(RunWith(std::nullopt, true, options).end, AgentNodeResult::End::kRunOver);
+  ASSERT_EQ(beats_.size(), 2u);  // ready, done
+  for (const Heartbeat& h : beats_) {
+    EXPECT_EQ(h.scenario_hash, 0x1234u);
+    EXPECT_EQ(h.scenario, "seed=3\nwidth=30");
+  }
+}
+
+TEST_F(AgentNodeStart, ARunTheWorldEndsWithAReasonEndsTheNodeWithIt) {
+  const std::string reason = "drone 0 runs another scenario: width 30 (world: 16)";
+  const AgentNodeResult r = RunWith(std::nullopt, true, {}, reason);
+  EXPECT_EQ(r.end, AgentNodeResult::End::kEndedByWorld);
+  EXPECT_EQ(r.reason, reason);
+  // Acknowledged as failed, not done: the world waits for it before it exits.
+  EXPECT_EQ(events_, (Events{Beat(AgentState::kReady), Beat(AgentState::kFailed)}));
+}
+
+TEST_F(AgentNodeStart, AFirstObservationOutsideTheGridIsNotPrepared) {
+  Observation obs;
+  obs.drone = 0;
+  obs.step = 0;
+  obs.position = grid_.num_cells() + 5;  // a world of a larger grid
+  EXPECT_EQ(RunWith(obs, false).end, AgentNodeResult::End::kRunOver);
+  ASSERT_FALSE(events_.empty());
+  EXPECT_EQ(events_[0], Beat(AgentState::kReady));  // no neighbourhood set before
 }
 
 }  // namespace

@@ -35,6 +35,7 @@ AgentNode::AgentNode(const Grid& grid, const AgentParams& params, DroneId id, in
     : zones_(grid, params.radius),
       agent_(grid, params, id, num_drones, seed),
       id_(id),
+      num_cells_(grid.num_cells()),
       transport_(transport),
       link_(link),
       options_(options),
@@ -47,7 +48,8 @@ void AgentNode::Beat(Step step, AgentState state, bool force) {
   const auto now = Clock::now();
   if (!force && now - last_beat_ < options_.heartbeat_period) return;
   last_beat_ = now;
-  link_->PublishHeartbeat(Heartbeat{id_, step, state});
+  link_->PublishHeartbeat(
+      Heartbeat{id_, step, state, options_.scenario_hash, options_.scenario});
 }
 
 // The world publishes the observations of its first step before it waits for
@@ -64,6 +66,9 @@ std::optional<Observation> AgentNode::Prepare(const std::atomic<bool>& stop) {
     }
     if (!first) std::this_thread::sleep_for(milliseconds(5));
   }
+  // Not a cell of this drone's grid: the world runs another scenario and
+  // refuses this drone once it says which it runs (Beat).
+  if (first && (first->position < 0 || first->position >= num_cells_)) first.reset();
   if (first) MoveTo(first->position);
   return first;
 }
@@ -98,6 +103,17 @@ AgentNodeResult AgentNode::Run(const std::atomic<bool>& stop) {
     }
     if (options_.mode == RunMode::kRealtime) {  // act on the newest tick only
       while (auto newer = link_->WaitForTick(tick->step + 1, milliseconds(0))) tick = newer;
+    }
+    if (tick->step == kRunOverStep && !tick->reason.empty()) {
+      Beat(next, AgentState::kFailed, true);  // the world waits for it before it exits
+      if (log_) {
+        *log_ << ("drone_agent " + std::to_string(id_) + ": the world ended the run: " +
+                  tick->reason + "\n")
+              << std::flush;
+      }
+      result_.end = AgentNodeResult::End::kEndedByWorld;
+      result_.reason = tick->reason;
+      return result_;
     }
     if (tick->step == kRunOverStep) {
       Beat(next, AgentState::kDone, true);

@@ -1,6 +1,7 @@
 #include "hexswarm/dds_world/world_node.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -22,7 +23,11 @@ double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 }  // namespace
 
 WorldNode::WorldNode(const Scenario& scenario, WorldAgentLink* link, WorldNodeOptions options)
-    : scenario_(scenario), grid_(scenario.grid), link_(link), options_(options) {
+    : scenario_(scenario),
+      fingerprint_(FingerprintOf(scenario)),
+      grid_(scenario.grid),
+      link_(link),
+      options_(options) {
   world_ = std::make_unique<World>(grid_, scenario_.obstacles, scenario_.seed);
   const int n = scenario_.drones;
   run_ = std::make_unique<WorldRun>(*world_, world_->PlaceDrones(n, scenario_.seed));
@@ -63,7 +68,40 @@ std::string Missing(const std::vector<char>& heard) {
 
 constexpr auto kWaitReport = std::chrono::seconds(3);
 
+std::string Hex(std::uint64_t v) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
+  return text;
+}
+
 }  // namespace
+
+void WorldNode::CheckScenario(const Heartbeat& h, const std::vector<char>& heard) {
+  const ScenarioFingerprint theirs{h.scenario_hash, h.scenario};
+  if (SameScenario(theirs, fingerprint_)) return;
+  const auto differences = DiffScenarios(fingerprint_, theirs);
+  Refuse("drone " + std::to_string(h.drone) + " runs another scenario" +
+             (differences.empty() ? " (fingerprint " + Hex(h.scenario_hash) + ", the world's " +
+                                        Hex(fingerprint_.hash) + ")"
+                                  : ": " + DescribeDifferences(differences, "world")),
+         heard);
+}
+
+void WorldNode::Refuse(const std::string& reason, std::vector<char> heard) {
+  link_->PublishTick(
+      Tick{options_.run_id, kRunOverStep, {}, reason.substr(0, kMaxTextLength)});
+  // The tick is on its way; the heard agents say they have it, so that it is
+  // not lost with this participant.
+  const int n = run_->num_drones();
+  const auto deadline = Clock::now() + options_.done_timeout;
+  while (std::find(heard.begin(), heard.end(), 1) != heard.end() && Clock::now() < deadline) {
+    for (const Heartbeat& h : link_->TakeHeartbeats()) {
+      if (h.drone >= 0 && h.drone < n && h.state == AgentState::kFailed) heard[h.drone] = 0;
+    }
+    std::this_thread::sleep_for(milliseconds(5));
+  }
+  throw BadInputError("world: " + reason);
+}
 
 void WorldNode::WaitForAgents(const std::function<bool()>& should_stop) {
   const int n = run_->num_drones();
@@ -93,10 +131,13 @@ void WorldNode::WaitForAgents(const std::function<bool()>& should_stop) {
     for (const Heartbeat& h : link_->TakeHeartbeats()) {
       if (h.drone < 0 || h.drone >= n) {
         ++stats_.stray_messages;
-      } else if (!heard[h.drone]) {
+        continue;
+      }
+      if (!heard[h.drone]) {
         heard[h.drone] = 1;
         ++count;
       }
+      CheckScenario(h, heard);
     }
     if (count < n) std::this_thread::sleep_for(milliseconds(5));
   }
@@ -202,6 +243,10 @@ RunMetrics WorldNode::Run(const std::function<bool()>& should_stop,
   const auto start = Clock::now();
   while (!run_->Finished() && run_->step() < max_steps_) {
     const Step step = run_->step();
+    // A restarted agent of another scenario is refused as a starting one.
+    for (const Heartbeat& h : link_->TakeHeartbeats()) {
+      if (h.drone >= 0 && h.drone < n) CheckScenario(h, std::vector<char>(n, 1));
+    }
     if (!observed) observe();
     observed = false;
     const auto tick_at = Clock::now();

@@ -8,6 +8,9 @@
 // real time: what has arrived); move the short-range partitions when the
 // drone's zone changed; Act; publish the map delta and intent; publish the
 // MoveReport. Ends when the world says the run is over, or on `stop`.
+// Every heartbeat carries the scenario the drone runs (options.scenario):
+// the world refuses another one and ends the run saying why, which ends the
+// node too (End::kEndedByWorld, the reason logged).
 #ifndef HEXSWARM_NODE_AGENT_NODE_H_
 #define HEXSWARM_NODE_AGENT_NODE_H_
 
@@ -16,6 +19,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <optional>
+#include <string>
 
 #include "hexswarm/core/drone_agent.h"
 #include "hexswarm/core/grid.h"
@@ -35,11 +39,18 @@ struct AgentNodeOptions {
   std::chrono::milliseconds heartbeat_period{1000};
   // A restarted agent: DroneAgent::Rejoin (its map back from its peers).
   bool rejoin = false;
+  // The scenario this drone runs, told to the world in every heartbeat: its
+  // canonical text and hash (hexswarm/scenario/scenario_fingerprint.h).
+  std::uint64_t scenario_hash = 0;
+  std::string scenario;
 };
 
 struct AgentNodeResult {
-  enum class End { kRunOver, kStopped, kTimeout };
+  // kEndedByWorld: the world ended the run early (e.g. it refused a drone's
+  // scenario), saying why in `reason`.
+  enum class End { kRunOver, kStopped, kTimeout, kEndedByWorld };
   End end = End::kStopped;
+  std::string reason;
   Step steps = 0;              // steps acted
   RxDrops drops;               // refused by the DroneAgent
   std::uint64_t bad_step = 0;  // refused by the gatherer
@@ -69,6 +80,7 @@ class AgentNode {
   ZoneMap zones_;
   DroneAgent agent_;
   DroneId id_;
+  int num_cells_;
   SwarmTransport* transport_;
   AgentWorldLink* link_;
   AgentNodeOptions options_;

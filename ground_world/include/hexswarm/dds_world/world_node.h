@@ -8,6 +8,13 @@
 // period counts as "stay". Metrics: Summarize() plus the traffic the agents
 // report (counts, WireSize bytes, refused messages), as the Simulation counts
 // them, so that both print the same JSON.
+//
+// Every heartbeat carries the scenario its agent runs (scenario_fingerprint.h);
+// one of another scenario, before or during the run, ends the run: the world
+// publishes the run-over Tick with the reason ("drone 2 runs another
+// scenario: width 20 (world: 16)"), waits (done_timeout at most) for the
+// agents it heard to acknowledge it (a kFailed heartbeat), and throws
+// BadInputError.
 #ifndef HEXSWARM_DDS_WORLD_WORLD_NODE_H_
 #define HEXSWARM_DDS_WORLD_WORLD_NODE_H_
 
@@ -20,6 +27,7 @@
 #include <vector>
 
 #include "hexswarm/node/run_config.h"
+#include "hexswarm/scenario/scenario_fingerprint.h"
 #include "hexswarm/transport/world_link.h"
 #include "hexswarm/world/link_failures.h"
 #include "hexswarm/world/run_metrics.h"
@@ -65,7 +73,9 @@ class WorldNode {
 
   // Runs to coverage or the step limit. `should_stop` is polled often; when
   // it says yes the run ends early (TransportError "stopped"). Throws
-  // TransportError when an agent is not heard within a timeout.
+  // TransportError when an agent is not heard within a timeout, and
+  // BadInputError when an agent runs another scenario (its message names the
+  // drone and every key that differs).
   // `before_end` runs once after the last step, before agents are told.
   RunMetrics Run(const std::function<bool()>& should_stop,
                  const std::function<void()>& before_end = {});
@@ -75,11 +85,17 @@ class WorldNode {
 
  private:
   void WaitForAgents(const std::function<bool()>& should_stop);
+  // Refuses (Refuse) a heartbeat of another scenario than the world's.
+  void CheckScenario(const Heartbeat& heartbeat, const std::vector<char>& heard);
+  // Ends the run saying why, waits for the `heard` agents to acknowledge,
+  // and throws BadInputError.
+  [[noreturn]] void Refuse(const std::string& reason, std::vector<char> heard);
   void CollectMoves(Step step, const std::function<bool()>& should_stop);
   void Account(const MoveReport& report);
   void EndRun();
 
   Scenario scenario_;
+  ScenarioFingerprint fingerprint_;
   Grid grid_;
   std::unique_ptr<World> world_;
   std::unique_ptr<WorldRun> run_;
