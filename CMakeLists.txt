@@ -13,6 +13,9 @@ option(HEXSWARM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 include(cmake/HexswarmWarnings.cmake)
 
+# The install layout (bin, lib, share), which the programs' lookups follow.
+include(GNUInstallDirs)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)

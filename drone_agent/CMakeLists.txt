@@ -43,11 +43,9 @@ add_library(hexswarm_agent_node
   src/node/agent_node.cc
 )
 add_library(hexswarm::agent_node ALIAS hexswarm_agent_node)
-target_compile_definitions(hexswarm_agent_node
-  PRIVATE HEXSWARM_SOURCE_QOS_DIR="${HEXSWARM_QOS_DIR}")
 target_link_libraries(hexswarm_agent_node
   PUBLIC hexswarm::core hexswarm::qos
-  PRIVATE hexswarm::vendor_registry hexswarm::warnings)
+  PRIVATE hexswarm::vendor_registry hexswarm::install_paths hexswarm::warnings)
 
 # One drone as its own process, the vendor chosen at run time.
 add_executable(drone_agent src/agent_main.cc)

@@ -55,6 +55,10 @@ Inputs SomeInputs() {
   in.plots_dir = "/plots";
   in.tmp_dir = "/tmp";
   in.node_test_dirs = {"/src/tests/record"};
+  in.drone_agent = "/prefix/bin/drone_agent";
+  in.drill_probe = "/prefix/bin/hexswarm_drill_probe";
+  in.netns_tool = "/prefix/share/hexswarm/deploy/hosts/hexswarm-hosts";
+  in.podman_tool = "/prefix/share/hexswarm/deploy/podman/hexswarm-podman";
   return in;
 }
 
@@ -151,6 +155,37 @@ TEST(DoctorTest, AVendorNotBuiltIsSaidButNotMissingAndABuiltOneNeedsItsFiles) {
   EXPECT_EQ(by_feature["dds:cyclonedds"], Status::kNotBuilt);
   EXPECT_EQ(Find(checks, "fastdds_profiles.xml").status, Status::kMissing);
   EXPECT_EQ(MissingCount(checks), 1);
+}
+
+TEST(DoctorTest, HexswarmsOwnProgramsAndToolsAreSaidWhereTheyAreOrWereLookedFor) {
+  FakeHost host;
+  host.absent_files = {"/prefix/share/hexswarm/deploy/podman/hexswarm-podman"};
+  const auto checks = RunDoctor(SomeInputs(), host);
+  int agents = 0;
+  for (const Check& c : checks) {
+    if (c.name != "drone_agent") continue;
+    ++agents;
+    EXPECT_EQ(c.feature, "dds:fastdds") << "only for a vendor built";
+    EXPECT_EQ(c.status, Status::kOk);
+    EXPECT_EQ(c.detail, "/prefix/bin/drone_agent");
+  }
+  EXPECT_EQ(agents, 1);
+  EXPECT_EQ(Find(checks, "hexswarm-hosts").feature, "netns drills");
+  EXPECT_EQ(Find(checks, "hexswarm_drill_probe").detail, "/prefix/bin/hexswarm_drill_probe");
+  const Check& podman = Find(checks, "hexswarm-podman");
+  EXPECT_EQ(podman.feature, "podman drills");
+  EXPECT_EQ(podman.status, Status::kMissing);
+  EXPECT_EQ(Line(podman),
+            "MISSING  hexswarm-podman (podman drills): "
+            "/prefix/share/hexswarm/deploy/podman/hexswarm-podman not found; pass --host-tool");
+  EXPECT_EQ(MissingCount(checks), 1);
+  // Not given, not checked.
+  Inputs in = SomeInputs();
+  in.drone_agent.clear();
+  in.podman_tool.clear();
+  const auto without = RunDoctor(in, host);
+  EXPECT_EQ(MissingCount(without), 0);
+  for (const Check& c : without) EXPECT_NE(c.name, "drone_agent");
 }
 
 TEST(DoctorTest, TheTestsNodePackagesAreCheckedWithHowToInstallThem) {

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdlib>
 
+#include "hexswarm/app/install_paths.h"
 #include "hexswarm/core/errors.h"
 #include "hexswarm/transport/qos_loader.h"
 #include "hexswarm/transport/vendor_registry.h"
@@ -24,11 +25,7 @@ const char* RunModeName(RunMode mode) {
   return mode == RunMode::kLockstep ? "lockstep" : "realtime";
 }
 
-std::string DefaultQosDir() {
-  const char* env = std::getenv(kQosDirEnvVar);
-  if (env != nullptr && *env != '\0') return env;
-  return HEXSWARM_SOURCE_QOS_DIR;
-}
+std::string DefaultQosDir() { return install_paths::QosDir(); }
 
 int ResolveDomainBase(int flag_value) {
   if (flag_value >= 0) return flag_value;

@@ -35,7 +35,7 @@ add_library(hexswarm::vendor_registry ALIAS hexswarm_vendor_registry)
 target_include_directories(hexswarm_vendor_registry
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(hexswarm_vendor_registry
-  PUBLIC hexswarm::core
+  PUBLIC hexswarm::core hexswarm::install_paths
   PRIVATE hexswarm::warnings)
 
 # The factory: loads the named vendor's module at run time; no vendor is
@@ -43,11 +43,9 @@ target_link_libraries(hexswarm_vendor_registry
 add_library(hexswarm_transport_dds transport_factory.cc)
 add_library(hexswarm::transport_dds ALIAS hexswarm_transport_dds)
 target_include_directories(hexswarm_transport_dds PRIVATE ${HEXSWARM_AGENT_SRC_DIR})
-target_compile_definitions(hexswarm_transport_dds
-  PRIVATE HEXSWARM_ADAPTER_BUILD_DIR="${HEXSWARM_ADAPTER_DIR}")
 target_link_libraries(hexswarm_transport_dds
   PUBLIC hexswarm::core hexswarm::qos hexswarm::vendor_registry
-  PRIVATE hexswarm::warnings ${CMAKE_DL_LIBS})
+  PRIVATE hexswarm::install_paths hexswarm::warnings ${CMAKE_DL_LIBS})
 
 # Each vendor built: its folder (one hexswarm_dds_vendor() call each).
 get_property(_project_vendors GLOBAL PROPERTY HEXSWARM_PROJECT_VENDORS)

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 
+#include "hexswarm/app/install_paths.h"
 #include "hexswarm/core/errors.h"
 #include "hexswarm/transport/vendor_adapter.h"
 
@@ -27,18 +28,9 @@ std::string Listed() {
                        Listed() + " (vendors of the project: " + Joined(ProjectVendors()) + ")");
 }
 
-std::string ExecutableDir() {
-  char path[4096];
-  const ssize_t n = readlink("/proc/self/exe", path, sizeof path - 1);
-  if (n <= 0) return ".";
-  std::string exe(path, static_cast<std::size_t>(n));
-  const auto slash = exe.rfind('/');
-  return slash == std::string::npos ? "." : exe.substr(0, slash);
-}
-
 // The adapter module of a built vendor: libhexswarm_<vendor>.so from
-// $HEXSWARM_ADAPTER_DIR, beside the executable, in ../lib/hexswarm from it,
-// or in the build tree. Loaded once per process by the dynamic loader (dlopen
+// $HEXSWARM_ADAPTER_DIR, else the installed or the build tree's
+// (install_paths::AdapterDirs). Loaded once per process by the dynamic loader (dlopen
 // counts references) and never unloaded: objects it made may outlive any
 // caller. A vendor that was built but whose module cannot be loaded is an
 // error naming every place tried.
@@ -52,16 +44,8 @@ Loaded Load(const std::string& vendor) {
   const VendorInfo* info = FindVendor(vendors, vendor);
   if (info == nullptr) NotAvailable(vendor);
   const std::string file = info->Module();
-  std::vector<std::string> dirs;
-  if (const char* env = std::getenv(kAdapterDirEnvVar); env != nullptr && *env != '\0') {
-    dirs.emplace_back(env);
-  }
-  const std::string exe_dir = ExecutableDir();
-  dirs.push_back(exe_dir);
-  dirs.push_back(exe_dir + "/../lib/hexswarm");
-  dirs.emplace_back(HEXSWARM_ADAPTER_BUILD_DIR);
   std::string tried;
-  for (const std::string& dir : dirs) {
+  for (const std::string& dir : install_paths::AdapterDirs()) {
     const std::string path = dir + "/" + file;
     if (access(path.c_str(), F_OK) != 0) {
       tried += "\n  " + path + ": not found";

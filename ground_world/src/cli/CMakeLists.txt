@@ -13,14 +13,12 @@ add_library(hexswarm_ground_world_cli
   drill_command.cc
   doctor_command.cc
 )
-# doctor checks the source tree's test packages too.
-set_property(SOURCE doctor_command.cc APPEND PROPERTY COMPILE_DEFINITIONS
-  HEXSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_library(hexswarm::ground_world_cli ALIAS hexswarm_ground_world_cli)
 target_include_directories(hexswarm_ground_world_cli PUBLIC
   $<BUILD_INTERFACE:${HEXSWARM_GROUND_WORLD_INCLUDE}>)
 target_link_libraries(hexswarm_ground_world_cli
   PUBLIC hexswarm::core
   PRIVATE hexswarm::sim hexswarm::scenario_flags hexswarm::app hexswarm::dds_world
-    hexswarm::transport_dds hexswarm::sweep hexswarm::drill hexswarm::doctor CLI11::CLI11
+    hexswarm::transport_dds hexswarm::sweep hexswarm::drill hexswarm::doctor
+    hexswarm::install_paths CLI11::CLI11
     hexswarm::warnings)

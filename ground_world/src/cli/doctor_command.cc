@@ -7,10 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "hexswarm/app/install_paths.h"
 #include "hexswarm/doctor/doctor.h"
 #include "hexswarm/doctor/doctor_report.h"
 #include "hexswarm/doctor/system_host_probe.h"
 #include "hexswarm/core/errors.h"
+#include "hexswarm/drill/drill_paths.h"
 #include "hexswarm/node/run_config.h"
 #include "hexswarm/transport/transport_factory.h"
 #include "hexswarm/transport/vendor_registry.h"
@@ -54,12 +56,19 @@ doctor::Inputs Gather(const DoctorFlags& flags) {
   in.plots_dir = sweep::PlotsDir();
   const char* tmp = std::getenv("TMPDIR");
   in.tmp_dir = tmp != nullptr && *tmp != '\0' ? tmp : "/tmp";
-#ifdef HEXSWARM_SOURCE_DIR
-  // Built from a source tree: its tests' node packages.
-  for (const char* dir : {"tests/record", "tests/view"}) {
-    in.node_test_dirs.push_back(std::string(HEXSWARM_SOURCE_DIR) + "/" + dir);
+  // Where this program finds its own (installed, or in its source and build
+  // trees), as launch and drill do.
+  const drill::DrillPaths drill = drill::DefaultDrillPaths();
+  in.drone_agent = drill.drone_agent;
+  in.drill_probe = drill.probe;
+  in.netns_tool = drill.netns_tool;
+  in.podman_tool = drill.podman_tool;
+  // Run from a build tree: its source tree's tests' node packages.
+  if (const std::string source = install_paths::SourceDir(); !source.empty()) {
+    for (const char* dir : {"tests/record", "tests/view"}) {
+      in.node_test_dirs.push_back(source + "/" + dir);
+    }
   }
-#endif
   return in;
 }
 

@@ -8,5 +8,5 @@ add_library(hexswarm_dds_world
 add_library(hexswarm::dds_world ALIAS hexswarm_dds_world)
 target_link_libraries(hexswarm_dds_world
   PUBLIC hexswarm::world hexswarm::agent_node hexswarm::app
-  PRIVATE hexswarm::transport_dds hexswarm::vendor_registry
+  PRIVATE hexswarm::transport_dds hexswarm::vendor_registry hexswarm::install_paths
     hexswarm::warnings)

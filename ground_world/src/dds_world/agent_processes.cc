@@ -7,6 +7,7 @@
 #include <fstream>
 #include <thread>
 
+#include "hexswarm/app/install_paths.h"
 #include "hexswarm/app/process.h"
 #include "hexswarm/core/errors.h"
 
@@ -86,21 +87,14 @@ std::string FindDroneAgent(const std::string& flag) {
     if (!Executable(flag)) throw ConfigError("agent-bin", "'" + flag + "'", "an executable drone_agent");
     return flag;
   }
-  const char* env = std::getenv("HEXSWARM_DRONE_AGENT");
-  if (env != nullptr && *env != '\0') {
-    if (!Executable(env)) {
-      throw ConfigError("HEXSWARM_DRONE_AGENT", std::string("'") + env + "'",
-                        "an executable drone_agent");
-    }
-    return env;
-  }
-  const std::string dir = process::ExecutableDir();
-  for (const std::string& candidate : {dir + "/drone_agent", dir + "/../drone_agent/drone_agent"}) {
-    if (Executable(candidate)) return candidate;
+  const std::string path = install_paths::DroneAgent();
+  if (Executable(path)) return path;
+  if (!install_paths::FromEnv(kDroneAgentEnvVar).empty()) {
+    throw ConfigError(kDroneAgentEnvVar, "'" + path + "'", "an executable drone_agent");
   }
   throw ConfigError("agent-bin", "(not given)",
-                    "a drone_agent next to ground_world, in ../drone_agent/, via --agent-bin "
-                    "or $HEXSWARM_DRONE_AGENT");
+                    "an executable drone_agent at " + path + ", via --agent-bin or $" +
+                        kDroneAgentEnvVar);
 }
 
 long ResidentKb(pid_t pid) {

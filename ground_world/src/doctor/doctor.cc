@@ -97,6 +97,15 @@ Check ProgramCheck(const Program& p, HostProbe& probe) {
   return Make(p.feature, p.name, Status::kOk, VersionLine(out.text, p.name));
 }
 
+// One of hexswarm's own files: where it was found, or where it was looked for.
+void OwnFileCheck(const char* feature, const char* name, const std::string& path,
+                  const char* hint, HostProbe& probe, std::vector<Check>* out) {
+  if (path.empty()) return;
+  out->push_back(probe.Exists(path)
+                     ? Make(feature, name, Status::kOk, path)
+                     : Make(feature, name, Status::kMissing, path + " not found", "", hint));
+}
+
 void SimulateChecks(const Inputs& in, HostProbe& probe, std::vector<Check>* out) {
   out->push_back(probe.CanWrite(in.tmp_dir)
                      ? Make(kSimulate, "writable tmp", Status::kOk, in.tmp_dir)
@@ -135,8 +144,9 @@ void PlotChecks(const Inputs& in, HostProbe& probe, std::vector<Check>* out) {
   }
 }
 
-void VendorChecks(const VendorInputs& v, const std::string& qos_dir, HostProbe& probe,
+void VendorChecks(const VendorInputs& v, const Inputs& in, HostProbe& probe,
                   std::vector<Check>* out) {
+  const std::string& qos_dir = in.qos_dir;
   const std::string feature = "dds:" + v.name;
   if (!v.built) {
     out->push_back(Make(feature, "adapter module", Status::kNotBuilt,
@@ -158,6 +168,13 @@ void VendorChecks(const VendorInputs& v, const std::string& qos_dir, HostProbe& 
                          : Make(feature, f, Status::kMissing, path + " not found", "",
                                 "set HEXSWARM_QOS_DIR or --qos-dir"));
     }
+    if (!in.drone_agent.empty()) {
+      out->push_back(probe.Exists(in.drone_agent)
+                         ? Make(feature, "drone_agent", Status::kOk, in.drone_agent)
+                         : Make(feature, "drone_agent", Status::kMissing,
+                                in.drone_agent + " not found", "",
+                                "set HEXSWARM_DRONE_AGENT or pass --agent-bin"));
+    }
   }
 }
 
@@ -169,11 +186,13 @@ Check FeatureCheck(const char* name, const Feature& f, const std::string& packag
                           package, hint);
 }
 
-void NetnsChecks(HostProbe& probe, std::vector<Check>* out) {
+void NetnsChecks(const Inputs& in, HostProbe& probe, std::vector<Check>* out) {
   const bool root = probe.IsRoot();
   out->push_back(root ? Make(kNetns, "root", Status::kOk, "effective uid 0")
                       : Make(kNetns, "root", Status::kMissing, "not root", "",
                              "drills need root (namespaces, nftables, tc, podman)"));
+  OwnFileCheck(kNetns, "hexswarm-hosts", in.netns_tool, "pass --host-tool", probe, out);
+  OwnFileCheck(kNetns, "hexswarm_drill_probe", in.drill_probe, "pass --probe", probe, out);
   for (const Program& p : kPrograms) {
     if (std::string(p.feature) == kNetns) out->push_back(ProgramCheck(p, probe));
   }
@@ -223,9 +242,12 @@ std::vector<Check> RunDoctor(const Inputs& in, HostProbe& probe,
   if (wanted(kSimulate)) SimulateChecks(in, probe, &out);
   if (wanted(kPlot)) PlotChecks(in, probe, &out);
   for (const VendorInputs& v : in.vendors) {
-    if (wanted("dds:" + v.name)) VendorChecks(v, in.qos_dir, probe, &out);
+    if (wanted("dds:" + v.name)) VendorChecks(v, in, probe, &out);
   }
-  if (wanted(kNetns)) NetnsChecks(probe, &out);
+  if (wanted(kNetns)) NetnsChecks(in, probe, &out);
+  if (wanted(kPodman)) {
+    OwnFileCheck(kPodman, "hexswarm-podman", in.podman_tool, "pass --host-tool", probe, &out);
+  }
   for (const Program& p : kPrograms) {
     if (std::string(p.feature) != kNetns && wanted(p.feature)) {
       out.push_back(ProgramCheck(p, probe));

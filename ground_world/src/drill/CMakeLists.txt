@@ -20,15 +20,9 @@ target_include_directories(hexswarm_drill PUBLIC
 target_link_libraries(hexswarm_drill
   PUBLIC hexswarm::core hexswarm::app nlohmann_json::nlohmann_json
   PRIVATE hexswarm::vendor_registry hexswarm::world
-    hexswarm::qos yaml-cpp fmt::fmt hexswarm::warnings)
+    hexswarm::qos hexswarm::install_paths yaml-cpp fmt::fmt hexswarm::warnings)
 
 add_executable(hexswarm_drill_probe probe_main.cc)
 target_link_libraries(hexswarm_drill_probe PRIVATE
   hexswarm::transport_dds hexswarm::qos hexswarm::app CLI11::CLI11 nlohmann_json::nlohmann_json
   hexswarm::warnings)
-
-get_filename_component(_hexswarm_source_dir ${CMAKE_CURRENT_SOURCE_DIR}/../../.. ABSOLUTE)
-set_property(SOURCE drill_paths.cc APPEND PROPERTY COMPILE_DEFINITIONS
-  HEXSWARM_DRILL_SOURCE_DIR="${_hexswarm_source_dir}"
-  HEXSWARM_DRILL_PROBE_PATH="$<TARGET_FILE:hexswarm_drill_probe>"
-  HEXSWARM_DRILL_AGENT_PATH="$<TARGET_FILE:drone_agent>")

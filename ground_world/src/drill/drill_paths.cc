@@ -1,12 +1,14 @@
 #include "hexswarm/drill/drill_paths.h"
 
+#include "hexswarm/app/install_paths.h"
+
 namespace hexswarm::drill {
 
 DrillPaths DefaultDrillPaths() {
-  const std::string source = HEXSWARM_DRILL_SOURCE_DIR;
-  return {source + "/deploy/hosts/hexswarm-hosts", source + "/deploy/podman/hexswarm-podman",
-          HEXSWARM_DRILL_PROBE_PATH, source + "/qos_profiles/hexswarm_qos.yaml",
-          HEXSWARM_DRILL_AGENT_PATH};
+  const std::string deploy = install_paths::DeployDir();
+  return {deploy + "/hosts/hexswarm-hosts", deploy + "/podman/hexswarm-podman",
+          install_paths::DrillProbe(), install_paths::QosDir() + "/hexswarm_qos.yaml",
+          install_paths::DroneAgent()};
 }
 
 }  // namespace hexswarm::drill

@@ -10,10 +10,8 @@ add_library(hexswarm_sweep
   map_render.cc
 )
 add_library(hexswarm::sweep ALIAS hexswarm_sweep)
-target_compile_definitions(hexswarm_sweep PRIVATE
-  HEXSWARM_PLOTS_DIR="${PROJECT_SOURCE_DIR}/ground_world/plots")
 find_package(Threads REQUIRED)
 target_link_libraries(hexswarm_sweep
   PUBLIC hexswarm::sim hexswarm::render
-  PRIVATE hexswarm::scenario hexswarm::app nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
+  PRIVATE hexswarm::scenario hexswarm::app hexswarm::install_paths nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
     hexswarm::warnings)

@@ -3,12 +3,9 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "hexswarm/app/install_paths.h"
 #include "hexswarm/app/process.h"
 #include "hexswarm/core/errors.h"
-
-#ifndef HEXSWARM_PLOTS_DIR
-#define HEXSWARM_PLOTS_DIR "ground_world/plots"
-#endif
 
 namespace hexswarm::sweep {
 namespace {
@@ -31,16 +28,14 @@ std::string PythonInterpreter() {
   return "python3";
 }
 
-std::string PlotsDir() {
-  if (const char* env = std::getenv("HEXSWARM_PLOTS_DIR"); env != nullptr && *env) return env;
-  return HEXSWARM_PLOTS_DIR;
-}
+std::string PlotsDir() { return install_paths::PlotsDir(); }
 
 void CheckPlotPrerequisites(const std::string& script) {
   const std::string python = PythonInterpreter();
   const std::string path = (fs::path(PlotsDir()) / script).string();
   if (!fs::exists(path)) {
-    throw Error("plot script " + path + " not found (set HEXSWARM_PLOTS_DIR to ground_world/plots)");
+    throw Error("plot script " + path + " not found (set " + kPlotsDirEnvVar +
+                " to the directory of the plot scripts, ground_world/plots in the source tree)");
   }
   const int probe = Spawn({python, "-c", "import matplotlib, numpy, scipy"}, true);
   if (probe != 0) {

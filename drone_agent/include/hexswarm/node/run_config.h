@@ -27,9 +27,8 @@ struct RunNaming {
   std::string run_name;
 };
 
-// The environment variable that names the qos_profiles directory.
-inline constexpr char kQosDirEnvVar[] = "HEXSWARM_QOS_DIR";
-// $HEXSWARM_QOS_DIR if set, else the source tree's qos_profiles/.
+// $HEXSWARM_QOS_DIR (kQosDirEnvVar) if set, else the installed or the source
+// tree's qos_profiles/ (install_paths::QosDir).
 std::string DefaultQosDir();
 
 // ROS 2's domain, honoured when no --domain-base is given: hexswarm's three

@@ -22,8 +22,8 @@ inline constexpr char kDdsVendorEnvVar[] = "HEXSWARM_DDS";
 // The vendors of the registry (vendor_registry.h): those this build has, in
 // a fixed order ("fastdds", "cyclonedds"), then any that
 // $HEXSWARM_ADAPTER_DIR describes. Their modules are searched in
-// $HEXSWARM_ADAPTER_DIR, beside the executable, in ../lib/hexswarm from it,
-// then in the build tree.
+// $HEXSWARM_ADAPTER_DIR, then in <prefix>/lib/hexswarm when the program is
+// installed, else in the build tree (install_paths::AdapterDirs).
 std::vector<std::string> AvailableVendors();
 
 // ROS 2's choice of middleware, honoured when nothing of ours names a vendor.

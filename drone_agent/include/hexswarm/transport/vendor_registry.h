@@ -20,6 +20,10 @@
 #include <string>
 #include <vector>
 
+// kAdapterDirEnvVar: the directory searched first for adapter modules, whose
+// *.vendor descriptors add vendors to the registry.
+#include "hexswarm/app/install_paths.h"
+
 namespace hexswarm {
 
 struct VendorInfo {
@@ -42,10 +46,6 @@ struct VendorInfo {
     return config_file + "." + discovery + ".in";
   }
 };
-
-// The environment variable naming a directory searched first for adapter
-// modules, whose *.vendor descriptors add vendors to the registry.
-inline constexpr char kAdapterDirEnvVar[] = "HEXSWARM_ADAPTER_DIR";
 
 // Every vendor of the registry, built-in first. Throws ConfigError for a
 // malformed descriptor (naming the file and the key).

@@ -46,8 +46,8 @@ class AgentProcesses {
 };
 
 // The drone_agent binary: `flag` if not empty, else $HEXSWARM_DRONE_AGENT, else
-// next to this executable, else ../drone_agent/drone_agent from it (the build
-// tree). Throws ConfigError if none exists.
+// the installed or the build tree's (install_paths::DroneAgent). Throws
+// ConfigError if it is not an executable.
 std::string FindDroneAgent(const std::string& flag);
 
 // The resident set size of a process in kB (VmRSS), -1 if unknown.

@@ -29,6 +29,12 @@ struct Inputs {
   std::string python;        // the interpreter the plots use
   std::string plots_dir;     // the plot scripts
   std::string tmp_dir;       // $TMPDIR or /tmp
+  // hexswarm's own programs and tools, where this build finds them (each
+  // checked only if not empty).
+  std::string drone_agent;   // what launch starts (every DDS vendor built)
+  std::string drill_probe;   // hexswarm_drill_probe (netns and podman drills)
+  std::string netns_tool;    // hexswarm-hosts (netns drills)
+  std::string podman_tool;   // hexswarm-podman (podman drills)
   // Test folders whose node packages the tests use (empty outside a source
   // tree): each needs its node_modules (npm ci).
   std::vector<std::string> node_test_dirs;

@@ -1,5 +1,6 @@
-// Where the drill runner finds its tools by default: the source tree and the
-// build tree it was built from (flags override each).
+// Where the drill runner finds its tools by default: installed beside it, or
+// in the source and build trees it was built from (install_paths.h; flags
+// override each).
 #ifndef HEXSWARM_DRILL_DRILL_PATHS_H_
 #define HEXSWARM_DRILL_DRILL_PATHS_H_
 

@@ -1,7 +1,8 @@
 // The figures are drawn by matplotlib scripts in ground_world/plots/; C++
 // writes the data and runs them. The interpreter is $HEXSWARM_PYTHON, else
 // /usr/bin/python3 (Debian's, which has python3-matplotlib), else python3 on
-// PATH; the scripts are in $HEXSWARM_PLOTS_DIR, else the source tree's.
+// PATH; the scripts are in $HEXSWARM_PLOTS_DIR, else the installed or the
+// source tree's (install_paths::PlotsDir).
 #ifndef HEXSWARM_SWEEP_PYTHON_PLOTS_H_
 #define HEXSWARM_SWEEP_PYTHON_PLOTS_H_
 
