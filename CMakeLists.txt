@@ -13,8 +13,13 @@ option(HEXSWARM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 include(cmake/HexswarmWarnings.cmake)
 
-# The install layout (bin, lib, share), which the programs' lookups follow.
+# The install layout (GNUInstallDirs: bin, lib, share), which the programs'
+# lookups follow (hexswarm/app/install_paths.h) and `cmake --install build
+# --prefix X` fills (cmake/HexswarmInstall.cmake); the programs in X/bin find
+# the project's shared libraries (if any) in X/lib.
 include(GNUInstallDirs)
+file(RELATIVE_PATH _hexswarm_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${_hexswarm_bin_to_lib}")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -31,6 +36,8 @@ add_subdirectory(drone_agent)
 add_subdirectory(scenario)
 add_subdirectory(app)
 add_subdirectory(ground_world)
+
+include(cmake/HexswarmInstall.cmake)
 
 if(HEXSWARM_BUILD_TESTS)
   enable_testing()
