@@ -9,8 +9,8 @@ get_filename_component(HEXSWARM_IDL_FILE ${CMAKE_CURRENT_LIST_DIR}/../idl/hexswa
 get_filename_component(HEXSWARM_QOS_DIR ${CMAKE_CURRENT_LIST_DIR}/../qos_profiles ABSOLUTE)
 # Internal adapter headers are included as "transport/<dir>/<file>.h" from here.
 get_filename_component(HEXSWARM_AGENT_SRC_DIR ${CMAKE_CURRENT_LIST_DIR}/../drone_agent/src ABSOLUTE)
-# Where the vendor adapter modules (libhexswarm_<vendor>.so) are built; the
-# factory also looks beside the executable and in ../lib/hexswarm from it.
+# Where the vendor adapter modules (libhexswarm_<vendor>.so) are built; an
+# installed program looks in <prefix>/lib/hexswarm instead (install_paths.h).
 set(HEXSWARM_ADAPTER_DIR ${CMAKE_BINARY_DIR}/lib/hexswarm)
 
 # hexswarm_dds_vendor_option(<vendor> <found> <what was looked for> <what to install>)

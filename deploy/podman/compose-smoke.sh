@@ -30,12 +30,14 @@ cleanup() {
 trap cleanup EXIT
 
 ctx="$work/image"
-mkdir -p "$ctx/bin" "$ctx/qos"
-# The vendor adapter modules go beside the binaries (the factory looks there).
-cp "$build/ground_world/ground_world" "$build/drone_agent/drone_agent" \
-  "$build"/lib/hexswarm/libhexswarm_*.so "$ctx/bin/"
+mkdir -p "$ctx/bin" "$ctx/lib" "$ctx/qos"
+# The installed layout under /usr/local: the vendor adapter modules in
+# lib/hexswarm, where the programs look when installed (install_paths.h).
+cp "$build/ground_world/ground_world" "$build/drone_agent/drone_agent" "$ctx/bin/"
+cp "$build"/lib/hexswarm/libhexswarm_*.so "$ctx/lib/"
 cp "$HERE/../container_qos/"*.xml "$HERE/../../qos_profiles/hexswarm_qos.yaml" "$ctx/qos/"
 printf '%s\n' 'FROM localhost/hexswarm-scratch:1' 'COPY bin/ /usr/local/bin/' \
+  'COPY lib/ /usr/local/lib/hexswarm/' \
   'COPY qos/ /usr/local/share/hexswarm/qos_container/' > "$ctx/Containerfile"
 podman build -q -t localhost/hexswarm:latest "$ctx" >/dev/null
 
