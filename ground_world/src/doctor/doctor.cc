@@ -98,7 +98,7 @@ Check ProgramCheck(const Program& p, HostProbe& probe) {
 }
 
 // One of hexswarm's own files: where it was found, or where it was looked for.
-void OwnFileCheck(const char* feature, const char* name, const std::string& path,
+void OwnFileCheck(const std::string& feature, const char* name, const std::string& path,
                   const char* hint, HostProbe& probe, std::vector<Check>* out) {
   if (path.empty()) return;
   out->push_back(probe.Exists(path)
@@ -168,13 +168,8 @@ void VendorChecks(const VendorInputs& v, const Inputs& in, HostProbe& probe,
                          : Make(feature, f, Status::kMissing, path + " not found", "",
                                 "set HEXSWARM_QOS_DIR or --qos-dir"));
     }
-    if (!in.drone_agent.empty()) {
-      out->push_back(probe.Exists(in.drone_agent)
-                         ? Make(feature, "drone_agent", Status::kOk, in.drone_agent)
-                         : Make(feature, "drone_agent", Status::kMissing,
-                                in.drone_agent + " not found", "",
-                                "set HEXSWARM_DRONE_AGENT or pass --agent-bin"));
-    }
+    OwnFileCheck(feature, "drone_agent", in.drone_agent,
+                 "set HEXSWARM_DRONE_AGENT or pass --agent-bin", probe, out);
   }
 }
 
