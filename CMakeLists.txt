@@ -13,6 +13,14 @@ option(HEXSWARM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 include(cmake/HexswarmWarnings.cmake)
 
+# The install layout (GNUInstallDirs: bin, lib, share), which the programs'
+# lookups follow (hexswarm/app/install_paths.h) and `cmake --install build
+# --prefix X` fills (cmake/HexswarmInstall.cmake); the programs in X/bin find
+# the project's shared libraries (if any) in X/lib.
+include(GNUInstallDirs)
+file(RELATIVE_PATH _hexswarm_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${_hexswarm_bin_to_lib}")
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -27,6 +35,8 @@ include(cmake/HexswarmDds.cmake)
 # them), then the world.
 add_subdirectory(drone_agent)
 add_subdirectory(ground_world)
+
+include(cmake/HexswarmInstall.cmake)
 
 if(HEXSWARM_BUILD_TESTS)
   enable_testing()

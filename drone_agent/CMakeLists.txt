@@ -45,11 +45,9 @@ add_library(hexswarm_agent_node
   src/node/agent_node.cc
 )
 add_library(hexswarm::agent_node ALIAS hexswarm_agent_node)
-target_compile_definitions(hexswarm_agent_node
-  PRIVATE HEXSWARM_SOURCE_QOS_DIR="${HEXSWARM_QOS_DIR}")
 target_link_libraries(hexswarm_agent_node
   PUBLIC hexswarm::core hexswarm::qos
-  PRIVATE hexswarm::vendor_registry hexswarm::warnings)
+  PRIVATE hexswarm::vendor_registry hexswarm::install_paths hexswarm::warnings)
 
 # The scenario (struct, validating loader, flags) and what every program
 # shares around its work (entry seam, stop token, progress, version,
