@@ -12,6 +12,8 @@ add_library(hexswarm_ground_world_cli
   plot_command.cc
   drill_command.cc
   doctor_command.cc
+  record_flags.cc
+  live_view_sink.cc
 )
 # doctor checks the source tree's test packages too.
 set_property(SOURCE doctor_command.cc APPEND PROPERTY COMPILE_DEFINITIONS
@@ -22,5 +24,6 @@ target_include_directories(hexswarm_ground_world_cli PUBLIC
 target_link_libraries(hexswarm_ground_world_cli
   PUBLIC hexswarm::core
   PRIVATE hexswarm::sim hexswarm::scenario_flags hexswarm::app hexswarm::dds_world
-    hexswarm::transport_dds hexswarm::sweep hexswarm::drill hexswarm::doctor CLI11::CLI11
+    hexswarm::transport_dds hexswarm::sweep hexswarm::drill hexswarm::doctor hexswarm::run_record
+    hexswarm::view hexswarm::mcap CLI11::CLI11
     hexswarm::warnings)

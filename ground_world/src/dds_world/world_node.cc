@@ -198,7 +198,7 @@ RunMetrics WorldNode::Run(const std::function<bool()>& should_stop,
   bool observed = !run_->Finished() && run_->step() < max_steps_;
   if (observed) observe();
   WaitForAgents(should_stop);
-  for (RunObserver* o : observers_) o->OnStart(*world_, max_steps_);
+  for (RunObserver* o : observers_) o->OnStart(*world_, *run_, max_steps_);
   const auto start = Clock::now();
   while (!run_->Finished() && run_->step() < max_steps_) {
     const Step step = run_->step();

@@ -70,6 +70,8 @@ hexswarm_embed_text(${_schemas}/foxglove_SceneUpdate.json ${_record_gen}/schema_
 hexswarm_embed_text(${_schemas}/foxglove_Log.json ${_record_gen}/schema_log.h kLogSchema)
 hexswarm_embed_text(${_schemas}/hexswarm_Metrics.json ${_record_gen}/schema_metrics.h
   kMetricsSchema)
+hexswarm_embed_text(${_schemas}/hexswarm_Positions.json ${_record_gen}/schema_positions.h
+  kPositionsSchema)
 
 add_library(hexswarm_foxglove
   json_writer.cc
@@ -78,6 +80,7 @@ add_library(hexswarm_foxglove
   foxglove_grid.cc
   foxglove_scene.cc
   foxglove_events.cc
+  foxglove_positions.cc
 )
 add_library(hexswarm::foxglove ALIAS hexswarm_foxglove)
 target_include_directories(hexswarm_foxglove PUBLIC

@@ -2,6 +2,7 @@
 #include "hexswarm/record/schema_grid.h"
 #include "hexswarm/record/schema_log.h"
 #include "hexswarm/record/schema_metrics.h"
+#include "hexswarm/record/schema_positions.h"
 #include "hexswarm/record/schema_scene_update.h"
 
 namespace hexswarm::foxglove {
@@ -10,5 +11,6 @@ JsonSchema GridSchema() { return {"foxglove.Grid", record_text::kGridSchema}; }
 JsonSchema SceneUpdateSchema() { return {"foxglove.SceneUpdate", record_text::kSceneUpdateSchema}; }
 JsonSchema LogSchema() { return {"foxglove.Log", record_text::kLogSchema}; }
 JsonSchema MetricsSchema() { return {"hexswarm.Metrics", record_text::kMetricsSchema}; }
+JsonSchema PositionsSchema() { return {"hexswarm.Positions", record_text::kPositionsSchema}; }
 
 }  // namespace hexswarm::foxglove

@@ -44,8 +44,19 @@ void Simulation::Init(std::vector<CellIndex> starts) {
 
 bool Simulation::StepOnce() {
   if (run_->Finished() || run_->step() >= max_steps_) return false;
+  if (!started_) {
+    started_ = true;
+    for (RunObserver* o : observers_) o->OnStart(*world_, *run_, max_steps_);
+  }
   const std::vector<char>& up = links_->Advance();
   const int n = run_->num_drones();
+  if (tap_ != nullptr) {
+    tick_.run_id = 1;  // the DDS world's default run id
+    tick_.step = run_->step();
+    tick_.sent.resize(static_cast<std::size_t>(n));
+    for (DroneId d = 0; d < n && run_->step() == 0; ++d) tick_.sent[d] = SentCount{d, 0, 0, 0, 0, 0};
+    tap_->OnTick(tick_);
+  }
   for (DroneId d = 0; d < n; ++d) {
     InProcessTransport* ep = endpoints_[d];
     ep->TakeShared(&deltas_in_[d]);
@@ -58,22 +69,49 @@ bool Simulation::StepOnce() {
       ep->SetNeighbourhood(zones_.NeighbourhoodOf(run_->position(d)));
       zone_[d] = zone;
     }
-    StepOutput out = agents_[d].Act(run_->Observe(d, up[d] != 0), inbox_);
+    const Observation observation = run_->Observe(d, up[d] != 0);
+    if (tap_ != nullptr) tap_->OnObservation(observation);
+    StepOutput out = agents_[d].Act(observation, inbox_);
     if (out.delta) {
       ++traffic_.short_range_messages;
       traffic_.short_range_bytes += WireSize(*out.delta);
       ep->PublishMapDelta(*out.delta);
+      if (tap_ != nullptr) tap_->OnMapDelta(zone_[d], *out.delta);
     }
     if (out.intent) {
       ++traffic_.long_range_messages;
       traffic_.long_range_bytes += WireSize(*out.intent);
       ep->PublishIntent(*out.intent);
+      if (tap_ != nullptr) tap_->OnIntent(*out.intent);
     }
     moves_[d] = out.move;
+    if (tap_ != nullptr) TapMove(d, out);
   }
   run_->ApplyMoves(moves_);
   bus_.Deliver();
+  for (RunObserver* o : observers_) o->OnStep(*run_, up);
   return !run_->Finished() && run_->step() < max_steps_;
+}
+
+// The MoveReport an agent would send for this step (AgentNode::StepOnce),
+// remembered for the next step's Tick.
+void Simulation::TapMove(DroneId d, const StepOutput& out) {
+  MoveReport report;
+  report.move = out.move;
+  report.sent = SentCount{d, zone_[d], 0, 0, 0, 0};
+  if (out.delta) {
+    report.sent.deltas = 1;
+    report.sent.delta_sequence = out.delta->sequence;
+    report.delta_bytes = static_cast<std::uint32_t>(WireSize(*out.delta));
+  }
+  if (out.intent) {
+    report.sent.intents = 1;
+    report.sent.intent_sequence = out.intent->sequence;
+    report.intent_bytes = static_cast<std::uint32_t>(WireSize(*out.intent));
+  }
+  report.dropped = agents_[d].drops().total();
+  tick_.sent[d] = report.sent;
+  tap_->OnMove(report);
 }
 
 RunMetrics Simulation::Run() {

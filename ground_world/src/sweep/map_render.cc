@@ -35,10 +35,8 @@ void PathHistory::Add(const std::vector<CellIndex>& positions) {
   while (steps_.size() > length_) steps_.pop_front();
 }
 
-render::MapPicture PictureOf(const Simulation& sim, const RunMetrics& m,
-                             const PathHistory& history) {
-  const Grid& grid = sim.grid();
-  const World& world = sim.world();
+render::MapPicture PictureOf(const MapState& state, const PathHistory& history) {
+  const Grid& grid = *state.grid;
   render::MapPicture p;
   p.shape = grid.kind() == GridKind::kHex ? render::CellShape::kHex : render::CellShape::kSquare;
   p.width = grid.width();
@@ -46,20 +44,38 @@ render::MapPicture PictureOf(const Simulation& sim, const RunMetrics& m,
   for (CellIndex c = 0; c < grid.num_cells(); ++c) {
     p.centres.push_back(At(grid, c));
     p.subarea_of.push_back(grid.SubareaOf(c));
-    p.obstacle.push_back(world.IsObstacle(c) ? 1 : 0);
   }
-  p.visits = sim.world_run().visits();
-  const auto& positions = sim.world_run().positions();
+  p.obstacle = state.obstacle;
+  p.visits = state.visits;
+  const auto& positions = state.positions;
   for (DroneId d = 0; d < static_cast<DroneId>(positions.size()); ++d) {
     render::DroneMark mark;
     mark.id = d;
     mark.at = At(grid, positions[d]);
-    for (const auto& step : history.steps()) mark.path.push_back(At(grid, step[d]));
+    for (const auto& step : history.steps()) {
+      if (d < static_cast<DroneId>(step.size())) mark.path.push_back(At(grid, step[d]));
+    }
+    mark.link_up = d >= static_cast<DroneId>(state.link_up.size()) || state.link_up[d] != 0;
     p.drones.push_back(std::move(mark));
   }
-  p.title = Title(m, grid);
-  p.subtitle = Subtitle(m);
+  p.title = state.title;
+  p.subtitle = state.subtitle;
   return p;
+}
+
+render::MapPicture PictureOf(const Simulation& sim, const RunMetrics& m,
+                             const PathHistory& history) {
+  const Grid& grid = sim.grid();
+  MapState state;
+  state.grid = &grid;
+  for (CellIndex c = 0; c < grid.num_cells(); ++c) {
+    state.obstacle.push_back(sim.world().IsObstacle(c) ? 1 : 0);
+  }
+  state.visits = sim.world_run().visits();
+  state.positions = sim.world_run().positions();
+  state.title = Title(m, grid);
+  state.subtitle = Subtitle(m);
+  return PictureOf(state, history);
 }
 
 void CheckRenderOutputs(const std::vector<std::string>& outputs) {
@@ -75,9 +91,14 @@ std::vector<std::string> RenderMap(const Simulation& sim, const RunMetrics& m,
                                    const PathHistory& history,
                                    const std::vector<std::string>& outputs) {
   CheckRenderOutputs(outputs);
+  if (outputs.empty()) return {};
+  return RenderPicture(PictureOf(sim, m, history), outputs);
+}
+
+std::vector<std::string> RenderPicture(const render::MapPicture& picture,
+                                       const std::vector<std::string>& outputs) {
+  CheckRenderOutputs(outputs);
   std::vector<std::string> written;
-  if (outputs.empty()) return written;
-  const render::MapPicture picture = PictureOf(sim, m, history);
   for (const std::string& out : outputs) {
     const render::PictureSize size = render::RenderMap(picture, out);
     written.push_back(fmt::format("{} ({} x {} px)", out, size.width_px, size.height_px));

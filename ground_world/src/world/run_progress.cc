@@ -10,7 +10,7 @@ namespace hexswarm {
 RunProgress::RunProgress(std::ostream* out, bool tty, std::string who, double plain_period)
     : line_(out, tty, plain_period), who_(std::move(who)) {}
 
-void RunProgress::OnStart(const World& world, int max_steps) {
+void RunProgress::OnStart(const World& world, const WorldRun& /*run*/, int max_steps) {
   free_cells_ = world.free_cells();
   max_steps_ = max_steps;
 }

@@ -11,6 +11,8 @@
 #include "hexswarm/core/zones.h"
 #include "hexswarm/transport/in_process_transport.h"
 #include "hexswarm/world/link_failures.h"
+#include "hexswarm/world/message_tap.h"
+#include "hexswarm/world/run_observer.h"
 #include "hexswarm/world/run_metrics.h"
 #include "hexswarm/world/world.h"
 #include "hexswarm/world/world_run.h"
@@ -37,8 +39,17 @@ class Simulation {
   const DroneAgent& agent(DroneId d) const { return agents_[d]; }
   int max_steps() const { return max_steps_; }
 
+  // Told about the start (at the first StepOnce) and every step; the end is
+  // the caller's to tell (it has the metrics). Not owned.
+  void AddObserver(RunObserver* observer) { observers_.push_back(observer); }
+  // Sees every message of every step as a lockstep DDS run would carry it
+  // (Tick, Observation, MoveReport, MapDelta per zone, Intent); nullptr: none.
+  // Not owned.
+  void SetTap(MessageTap* tap) { tap_ = tap; }
+
  private:
   void Init(std::vector<CellIndex> starts);
+  void TapMove(DroneId d, const StepOutput& out);
 
   Scenario scenario_;
   Grid grid_;
@@ -58,6 +69,10 @@ class Simulation {
   std::vector<Move> moves_;
   TrafficStats traffic_;
   int max_steps_ = 0;
+  std::vector<RunObserver*> observers_;
+  bool started_ = false;
+  MessageTap* tap_ = nullptr;
+  Tick tick_;  // the tap's: what each drone published in the last step
 };
 
 }  // namespace hexswarm

@@ -29,6 +29,22 @@ class PathHistory {
 
 render::MapPicture PictureOf(const Simulation& sim, const RunMetrics& m,
                              const PathHistory& history);
+// The same from a run's state (a replay's): every cell's visit count and
+// obstacle flag, where each drone is and, when not empty, whether its link
+// is up.
+struct MapState {
+  const Grid* grid = nullptr;
+  std::vector<std::uint32_t> visits;
+  std::vector<std::uint8_t> obstacle;
+  std::vector<CellIndex> positions;
+  std::vector<char> link_up;
+  std::string title;
+  std::string subtitle;
+};
+render::MapPicture PictureOf(const MapState& state, const PathHistory& history);
+// Draws `picture` to every output; returns "FILE (W x H px)" each.
+std::vector<std::string> RenderPicture(const render::MapPicture& picture,
+                                       const std::vector<std::string>& outputs);
 
 // Draws every output (.png or .svg; anything else is refused before any is
 // written) and returns what was written, one "FILE (W x H px)" each.

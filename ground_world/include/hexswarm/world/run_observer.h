@@ -15,9 +15,11 @@ namespace hexswarm {
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
-  // Once, before the first step.
-  virtual void OnStart(const World& world, int max_steps) {
+  // Once, before the first step (run.step() steps are done: 0, or the step
+  // a resumed run starts from).
+  virtual void OnStart(const World& world, const WorldRun& run, int max_steps) {
     (void)world;
+    (void)run;
     (void)max_steps;
   }
   // After a step's moves were applied (run.step() steps are done);

@@ -16,7 +16,7 @@ class RunProgress : public RunObserver {
  public:
   // `who` starts each line ("launch", "world").
   RunProgress(std::ostream* out, bool tty, std::string who, double plain_period = 5.0);
-  void OnStart(const World& world, int max_steps) override;
+  void OnStart(const World& world, const WorldRun& run, int max_steps) override;
   void OnStep(const WorldRun& run, const std::vector<char>& link_up) override;
   void OnEnd(const RunMetrics& metrics) override;
 

@@ -29,6 +29,7 @@ JsonSchema GridSchema();
 JsonSchema SceneUpdateSchema();
 JsonSchema LogSchema();
 JsonSchema MetricsSchema();
+JsonSchema PositionsSchema();
 
 // Visit counts and obstacles, one value per cell, row-major from the row
 // y = 0. The grid's corner sits at (origin_x, origin_y).
@@ -99,6 +100,18 @@ struct MetricsSample {
   std::uint32_t live_drones = 0;
 };
 std::string EncodeMetrics(const MetricsSample& sample);
+
+// Where every drone is after a step (hexswarm.Positions): the world's own
+// cell indexes, exact, so that a replay can draw the map and recompute the
+// trajectory hash from them.
+struct PositionsSample {
+  std::uint64_t time_ns = 0;
+  std::int32_t step = 0;
+  std::vector<std::int32_t> cells;  // by drone id
+  std::vector<char> link_up;        // by drone id
+  std::uint64_t trajectory_hash = 0;
+};
+std::string EncodePositions(const PositionsSample& sample);
 
 // Standard base64 (RFC 4648, with padding), as JSON schemas' contentEncoding.
 std::string Base64(const std::uint8_t* data, std::size_t size);

@@ -1,0 +1,33 @@
+#include "record_flags.h"
+
+#include <filesystem>
+
+#include "hexswarm/core/errors.h"
+
+namespace hexswarm::cli {
+
+void AddRecordFlag(CLI::App* cmd, std::string* path) {
+  cmd->add_option("--record", *path,
+                  "record the run to FILE.mcap (MCAP: the world's state per step for Foxglove, "
+                  "every message in CDR, the scenario; see docs/VIEW.md)");
+}
+
+void CheckRecordPath(const std::string& path) {
+  if (path.empty()) return;
+  const std::filesystem::path p(path);
+  if (p.extension() != ".mcap") throw ConfigError("record", "'" + path + "'", "a FILE.mcap");
+  const std::filesystem::path dir = p.parent_path();
+  if (!dir.empty() && !std::filesystem::is_directory(dir)) {
+    throw ConfigError("record", "'" + path + "'", "a file in an existing folder");
+  }
+}
+
+std::unique_ptr<run_record::RunRecorder> MakeRecorder(
+    const Scenario& scenario, const std::string& path,
+    std::vector<std::unique_ptr<run_record::RecordSink>> extra, run_record::RecorderOptions options) {
+  if (!path.empty()) extra.insert(extra.begin(), std::make_unique<run_record::McapRecordSink>(path));
+  if (extra.empty()) return nullptr;
+  return std::make_unique<run_record::RunRecorder>(scenario, std::move(extra), std::move(options));
+}
+
+}  // namespace hexswarm::cli

@@ -1,0 +1,15 @@
+# Recording a run (the world's state per step and every message in CDR)
+# into MCAP files or a live view, and reading it back for replay.
+add_library(hexswarm_run_record
+  mcap_record_sink.cc
+  run_recorder.cc
+  recording_world_link.cc
+  run_recording.cc
+)
+add_library(hexswarm::run_record ALIAS hexswarm_run_record)
+target_include_directories(hexswarm_run_record PUBLIC
+  $<BUILD_INTERFACE:${HEXSWARM_GROUND_WORLD_INCLUDE}>)
+target_link_libraries(hexswarm_run_record
+  PUBLIC hexswarm::world hexswarm::mcap
+  PRIVATE hexswarm::cdr hexswarm::foxglove hexswarm::app nlohmann_json::nlohmann_json
+    hexswarm::warnings)

@@ -1,0 +1,192 @@
+#include "hexswarm/run_record/run_recording.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "hexswarm/core/errors.h"
+#include "hexswarm/run_record/run_recorder.h"
+
+namespace hexswarm::run_record {
+namespace {
+
+using nlohmann::json;
+
+json Parse(const mcap::MessageView& m, const std::string& topic) {
+  json j = json::parse(m.data.data, m.data.data + m.data.size, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) {
+    throw Error("recording: a " + topic + " message at log time " + std::to_string(m.log_time) +
+                    " is not a JSON object",
+                ExitCode::kBadInput);
+  }
+  return j;
+}
+
+int Base64Value(char c) {
+  if (c >= 'A' && c <= 'Z') return c - 'A';
+  if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+  if (c >= '0' && c <= '9') return c - '0' + 52;
+  if (c == '+') return 62;
+  if (c == '/') return 63;
+  return -1;
+}
+
+std::vector<std::uint8_t> FromBase64(const std::string& text) {
+  std::vector<std::uint8_t> out;
+  out.reserve(text.size() / 4 * 3);
+  std::uint32_t acc = 0;
+  int bits = 0;
+  for (char c : text) {
+    if (c == '=') break;
+    const int v = Base64Value(c);
+    if (v < 0) throw Error("recording: /world/grid data is not base64", ExitCode::kBadInput);
+    acc = (acc << 6) | static_cast<std::uint32_t>(v);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out.push_back(static_cast<std::uint8_t>(acc >> bits));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string Recording::Meta(const std::string& record, const std::string& key) const {
+  const auto r = metadata.find(record);
+  if (r == metadata.end()) return "";
+  const auto v = r->second.find(key);
+  return v == r->second.end() ? "" : v->second;
+}
+
+const RecordedStep* Recording::StepAt(Step step) const {
+  const auto it = std::upper_bound(steps.begin(), steps.end(), step,
+                                   [](Step s, const RecordedStep& r) { return s < r.step; });
+  return it == steps.begin() ? nullptr : &*(it - 1);
+}
+
+std::uint64_t HashStep(std::uint64_t hash, const std::vector<CellIndex>& cells) {
+  for (CellIndex c : cells) {
+    const auto v = static_cast<std::uint32_t>(c);
+    for (int i = 0; i < 4; ++i) {
+      hash ^= (v >> (8 * i)) & 0xffu;
+      hash *= 0x100000001b3ULL;
+    }
+  }
+  return hash;
+}
+
+Recording ReadRecording(const std::string& path, bool recover) {
+  Recording r;
+  r.path = path;
+  mcap::McapReadOptions options;
+  options.mode = recover ? mcap::ReadMode::kRecover : mcap::ReadMode::kStrict;
+  auto reader = std::make_shared<mcap::McapReader>(mcap::McapReader::OpenFile(path, options));
+  std::error_code ec;
+  r.file_bytes = std::filesystem::file_size(path, ec);
+  r.report = reader->report();
+  for (const mcap::Metadata& m : reader->metadata()) {
+    r.metadata[m.name] = std::map<std::string, std::string>(m.values.begin(), m.values.end());
+  }
+  const mcap::Statistics& stats = reader->statistics();
+  r.messages = stats.message_count;
+  for (const auto& [id, c] : reader->channels()) {
+    RecordedChannel rc;
+    rc.topic = c.topic;
+    rc.encoding = c.message_encoding;
+    const auto s = reader->schemas().find(c.schema_id);
+    rc.schema = s == reader->schemas().end() ? "" : s->second.name;
+    rc.metadata = std::map<std::string, std::string>(c.metadata.begin(), c.metadata.end());
+    const auto n = stats.channel_message_counts.find(id);
+    rc.messages = n == stats.channel_message_counts.end() ? 0 : n->second;
+    r.channels.push_back(std::move(rc));
+  }
+  const mcap::Channel* positions = reader->FindChannel(kPositionsTopic);
+  if (positions == nullptr) {
+    throw Error("recording: " + path + " is MCAP but has no " + std::string(kPositionsTopic) +
+                    " channel: not a recording of a hexswarm run",
+                ExitCode::kBadInput);
+  }
+  std::map<std::uint64_t, double> coverage;  // by log time
+  if (const mcap::Channel* metrics = reader->FindChannel(kMetricsTopic)) {
+    reader->ForEachMessage(
+        [&](const mcap::MessageView& m) {
+          const json j = Parse(m, kMetricsTopic);
+          coverage[m.log_time] = j.value("coverage_percent", 0.0);
+        },
+        {metrics->id});
+  }
+  reader->ForEachMessage(
+      [&](const mcap::MessageView& m) {
+        const json j = Parse(m, kPositionsTopic);
+        RecordedStep s;
+        try {
+          s.step = j.at("step").get<Step>();
+          s.log_time = m.log_time;
+          s.cells = j.at("cells").get<std::vector<CellIndex>>();
+          for (const json& up : j.at("link_up")) s.link_up.push_back(up.get<bool>() ? 1 : 0);
+          s.trajectory_hash = std::stoull(j.at("trajectory_hash").get<std::string>(), nullptr, 16);
+        } catch (const std::exception& e) {
+          throw Error("recording: the " + std::string(kPositionsTopic) + " message at log time " +
+                          std::to_string(m.log_time) + " does not hold a step: " + e.what(),
+                      ExitCode::kBadInput);
+        }
+        const auto c = coverage.find(m.log_time);
+        if (c != coverage.end()) s.coverage_percent = c->second;
+        r.steps.push_back(std::move(s));
+      },
+      {positions->id});
+  std::stable_sort(r.steps.begin(), r.steps.end(),
+                   [](const RecordedStep& a, const RecordedStep& b) { return a.step < b.step; });
+  r.reader = std::move(reader);
+  return r;
+}
+
+RecordedGrid ReadGridAt(const Recording& recording, Step step) {
+  const mcap::Channel* channel = recording.reader->FindChannel(kGridTopic);
+  const RecordedStep* at = recording.StepAt(step);
+  if (channel == nullptr || at == nullptr) {
+    throw Error("recording: no " + std::string(kGridTopic) + " at or before step " +
+                    std::to_string(step),
+                ExitCode::kBadInput);
+  }
+  json grid;
+  recording.reader->ForEachMessage(
+      [&](const mcap::MessageView& m) {
+        if (m.log_time <= at->log_time) grid = Parse(m, kGridTopic);
+      },
+      {channel->id});
+  if (grid.is_null()) throw Error("recording: no grid at step " + std::to_string(step), ExitCode::kBadInput);
+  RecordedGrid out;
+  try {
+    out.width = grid.at("column_count").get<int>();
+    const std::size_t stride = grid.at("cell_stride").get<std::size_t>();
+    const std::vector<std::uint8_t> data = FromBase64(grid.at("data").get<std::string>());
+    std::size_t visits_at = 0, obstacle_at = 0;
+    int visits_type = 0;
+    for (const json& f : grid.at("fields")) {
+      if (f.at("name") == "visits") {
+        visits_at = f.at("offset").get<std::size_t>();
+        visits_type = f.at("type").get<int>();
+      }
+      if (f.at("name") == "obstacle") obstacle_at = f.at("offset").get<std::size_t>();
+    }
+    const std::size_t cells = data.size() / std::max<std::size_t>(stride, 1);
+    out.height = out.width > 0 ? static_cast<int>(cells / static_cast<std::size_t>(out.width)) : 0;
+    for (std::size_t i = 0; i < cells; ++i) {
+      const std::uint8_t* cell = &data[i * stride];
+      std::uint32_t v = cell[visits_at];
+      if (visits_type == 3) v |= std::uint32_t{cell[visits_at + 1]} << 8;  // UINT16
+      out.visits.push_back(v);
+      out.obstacle.push_back(cell[obstacle_at]);
+    }
+  } catch (const json::exception& e) {
+    throw Error(std::string("recording: the grid at step ") + std::to_string(step) +
+                    " does not parse: " + e.what(),
+                ExitCode::kBadInput);
+  }
+  return out;
+}
+
+}  // namespace hexswarm::run_record

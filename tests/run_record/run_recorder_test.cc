@@ -1,0 +1,169 @@
+// A run recorded in process: the same run with and without the recorder,
+// and the file holds what the recorder promises (world channels per step,
+// every message in CDR on its topic's channel, the metadata, positions that
+// give back the trajectory hash).
+#include <unistd.h>
+
+#include <filesystem>
+#include <map>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "hexswarm/record/cdr.h"
+#include "hexswarm/record/mcap_reader.h"
+#include "hexswarm/run_record/record_sink.h"
+#include "hexswarm/run_record/run_recorder.h"
+#include "hexswarm/run_record/run_recording.h"
+#include "hexswarm/scenario/scenario_loader.h"
+#include "hexswarm/sim/simulation.h"
+#include "hexswarm/world/run_metrics.h"
+
+namespace hexswarm::run_record {
+namespace {
+
+Scenario Small(double mtbf = 0) {
+  return LoadScenarioFromText("", {{"algorithm", "whrnn-src"}, {"width", "16"}, {"height", "16"},
+                                   {"drones", "6"}, {"seed", "7"}, {"mtbf", std::to_string(mtbf)}});
+}
+
+class TempFile {
+ public:
+  explicit TempFile(const std::string& name)
+      : path_((std::filesystem::temp_directory_path() /
+               ("hexswarm_rr_" + std::to_string(getpid()) + "_" + name)).string()) {}
+  ~TempFile() {
+    std::error_code ignored;
+    std::filesystem::remove(path_, ignored);
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+RunMetrics RecordRun(const Scenario& s, const std::string& path) {
+  Simulation sim(s);
+  std::vector<std::unique_ptr<RecordSink>> sinks;
+  sinks.push_back(std::make_unique<McapRecordSink>(path));
+  RunRecorder recorder(s, std::move(sinks), {});
+  sim.AddObserver(&recorder);
+  sim.SetTap(&recorder);
+  while (sim.StepOnce()) {
+  }
+  const RunMetrics m = sim.Metrics();
+  recorder.OnEnd(m);
+  return m;
+}
+
+TEST(RunRecorder, RecordingDoesNotChangeTheRun) {
+  for (const double mtbf : {0.0, 3.0}) {
+    const Scenario s = Small(mtbf);
+    TempFile file("same.mcap");
+    const RunMetrics recorded = RecordRun(s, file.path());
+    const RunMetrics plain = Simulation(s).Run();
+    EXPECT_EQ(recorded.trajectory_hash, plain.trajectory_hash) << "mtbf " << mtbf;
+    EXPECT_EQ(recorded.steps, plain.steps);
+    EXPECT_EQ(recorded.traffic.short_range_bytes, plain.traffic.short_range_bytes);
+  }
+}
+
+TEST(RunRecorder, HoldsEveryStepAndTheHash) {
+  const Scenario s = Small(3.0);
+  TempFile file("steps.mcap");
+  const RunMetrics m = RecordRun(s, file.path());
+  const Recording r = ReadRecording(file.path(), false);
+  EXPECT_TRUE(r.report.complete);
+  ASSERT_EQ(r.steps.size(), static_cast<std::size_t>(m.steps) + 1);
+  std::uint64_t hash = kTrajectoryHashBasis;
+  for (std::size_t i = 0; i < r.steps.size(); ++i) {
+    EXPECT_EQ(r.steps[i].step, static_cast<Step>(i));
+    ASSERT_EQ(r.steps[i].cells.size(), 6u);
+    hash = HashStep(hash, r.steps[i].cells);
+    EXPECT_EQ(hash, r.steps[i].trajectory_hash) << "step " << i;
+  }
+  EXPECT_EQ(hash, m.trajectory_hash);
+  EXPECT_EQ(r.Meta("result", "trajectory_hash"), HashToString(m.trajectory_hash));
+  EXPECT_EQ(r.Meta("result", "finished"), m.finished ? "true" : "false");
+  EXPECT_EQ(r.Meta("hexswarm", "algorithm"), "whrnn-src");
+  EXPECT_EQ(r.Meta("hexswarm", "seed"), "7");
+  EXPECT_EQ(r.Meta("hexswarm", "vendors"), "inprocess");
+  EXPECT_FALSE(r.Meta("hexswarm", "version").empty());
+  // The scenario loads back as the same scenario.
+  Overrides back;
+  for (const auto& [k, v] : r.metadata.at("scenario")) back.emplace_back(k, v);
+  EXPECT_EQ(DescribeScenario(LoadScenarioFromText("", back)), DescribeScenario(s));
+  EXPECT_DOUBLE_EQ(r.steps.back().coverage_percent,
+                   100.0 * (m.free_cells - m.unvisited_cells) / m.free_cells);
+  // Link changes show up in the positions' link flags (mtbf 3).
+  std::uint64_t down = 0;
+  for (const RecordedStep& st : r.steps) {
+    for (char up : st.link_up) down += up ? 0 : 1;
+  }
+  EXPECT_EQ(down, m.link_down_steps);
+}
+
+TEST(RunRecorder, EveryMessageInCdrOnItsTopic) {
+  const Scenario s = Small();
+  TempFile file("cdr.mcap");
+  const RunMetrics m = RecordRun(s, file.path());
+  const mcap::McapReader reader = mcap::McapReader::OpenFile(file.path());
+  std::map<std::string, std::uint64_t> counts;
+  std::uint64_t deltas = 0, delta_bytes_moves = 0;
+  std::set<std::string> topics;
+  for (const auto& [id, c] : reader.channels()) topics.insert(c.topic);
+  for (const char* t : {"/world/grid", "/world/scene", "/world/metrics", "/world/events",
+                        "/world/positions", "/dds/12/hexswarm_tick", "/dds/12/hexswarm_observation",
+                        "/dds/12/hexswarm_move", "/dds/11/hexswarm_intent"}) {
+    EXPECT_TRUE(topics.count(t)) << t;
+  }
+  reader.ForEachMessage([&](const mcap::MessageView& msg) {
+    const mcap::Channel& c = reader.channels().at(msg.channel_id);
+    ++counts[c.topic];
+    if (c.topic.rfind("/dds/10/hexswarm_map_delta/zone_", 0) == 0) {
+      ++deltas;
+      EXPECT_EQ(c.message_encoding, "cdr");
+      EXPECT_EQ(c.metadata.at("partition"), c.topic.substr(c.topic.rfind('/') + 1));
+      EXPECT_EQ(c.metadata.at("domain"), "10");
+      EXPECT_EQ(c.metadata.at("vendor"), "inprocess");
+      cdr::Decode<MapDelta>(msg.data.data, msg.data.size);
+    }
+    if (c.topic == "/dds/12/hexswarm_move") {
+      delta_bytes_moves += cdr::Decode<MoveReport>(msg.data.data, msg.data.size).delta_bytes;
+    }
+    if (c.topic == "/dds/12/hexswarm_tick") {
+      const Tick t = cdr::Decode<Tick>(msg.data.data, msg.data.size);
+      EXPECT_EQ(msg.log_time, std::uint64_t(t.step) * 100'000'000u);
+    }
+  });
+  EXPECT_EQ(deltas, m.traffic.short_range_messages);
+  EXPECT_EQ(counts["/dds/11/hexswarm_intent"], m.traffic.long_range_messages);
+  EXPECT_EQ(delta_bytes_moves, m.traffic.short_range_bytes);
+  EXPECT_EQ(counts["/dds/12/hexswarm_tick"], std::uint64_t(m.steps));
+  EXPECT_EQ(counts["/dds/12/hexswarm_observation"], std::uint64_t(m.steps) * 6);
+  EXPECT_EQ(counts["/world/grid"], std::uint64_t(m.steps) + 1);
+  EXPECT_EQ(counts["/world/scene"], std::uint64_t(m.steps) + 1);
+}
+
+TEST(RunRecorder, AnInterruptedRunIsClosedReadable) {
+  const Scenario s = Small();
+  TempFile file("cut.mcap");
+  {
+    Simulation sim(s);
+    std::vector<std::unique_ptr<RecordSink>> sinks;
+    sinks.push_back(std::make_unique<McapRecordSink>(file.path()));
+    RunRecorder recorder(s, std::move(sinks), {});
+    sim.AddObserver(&recorder);
+    sim.SetTap(&recorder);
+    for (int i = 0; i < 5; ++i) sim.StepOnce();
+  }  // destroyed without OnEnd, as when a run throws
+  const Recording r = ReadRecording(file.path(), false);
+  EXPECT_EQ(r.steps.size(), 6u);
+  EXPECT_EQ(r.Meta("result", "steps"), "5");
+  EXPECT_FALSE(r.Meta("result", "interrupted").empty());
+}
+
+}  // namespace
+}  // namespace hexswarm::run_record
