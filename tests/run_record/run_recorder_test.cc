@@ -48,7 +48,8 @@ RunMetrics RecordRun(const Scenario& s, const std::string& path) {
   Simulation sim(s);
   std::vector<std::unique_ptr<RecordSink>> sinks;
   sinks.push_back(std::make_unique<McapRecordSink>(path));
-  RunRecorder recorder(s, std::move(sinks), {});
+  const RecorderOptions options;
+    RunRecorder recorder(s, std::move(sinks), options);
   sim.AddObserver(&recorder);
   sim.SetTap(&recorder);
   while (sim.StepOnce()) {
@@ -154,7 +155,8 @@ TEST(RunRecorder, AnInterruptedRunIsClosedReadable) {
     Simulation sim(s);
     std::vector<std::unique_ptr<RecordSink>> sinks;
     sinks.push_back(std::make_unique<McapRecordSink>(file.path()));
-    RunRecorder recorder(s, std::move(sinks), {});
+    const RecorderOptions options;
+    RunRecorder recorder(s, std::move(sinks), options);
     sim.AddObserver(&recorder);
     sim.SetTap(&recorder);
     for (int i = 0; i < 5; ++i) sim.StepOnce();

@@ -13,6 +13,7 @@ add_library(hexswarm_ground_world_cli
   drill_command.cc
   doctor_command.cc
   record_flags.cc
+  replay_command.cc
   live_view_sink.cc
 )
 # doctor checks the source tree's test packages too.
@@ -25,5 +26,5 @@ target_link_libraries(hexswarm_ground_world_cli
   PUBLIC hexswarm::core
   PRIVATE hexswarm::sim hexswarm::scenario_flags hexswarm::app hexswarm::dds_world
     hexswarm::transport_dds hexswarm::sweep hexswarm::drill hexswarm::doctor hexswarm::run_record
-    hexswarm::view hexswarm::mcap CLI11::CLI11
+    hexswarm::view hexswarm::mcap fmt::fmt CLI11::CLI11
     hexswarm::warnings)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dds_run_flags.h"
+#include "record_flags.h"
 #include "hexswarm/core/errors.h"
 #include "hexswarm/dds_world/agent_processes.h"
 #include "hexswarm/dds_world/launch.h"
@@ -25,6 +26,7 @@ struct LaunchOptions {
   int agents = 0;
   int per_process = 1;
   std::string agent_bin;
+  std::string record;  // FILE.mcap
 };
 
 std::vector<std::string> AgentArgs(const LaunchOptions& o, const std::string& bin,
@@ -84,9 +86,18 @@ LaunchPlan Plan(LaunchOptions options) {
 }
 
 int Launch(const LaunchOptions& options, const StopToken& stop) {
+  CheckRecordPath(options.record);
   LaunchPlan plan = Plan(options);
   const auto progress = MakeProgress("launch");
   plan.observers.push_back(progress.get());
+  const auto recorder =
+      MakeRecorder(plan.scenario, options.record, {},
+                   DdsRecorderOptions("ground_world launch", plan.naming, plan.world_vendor,
+                                      options.dds.dds, options.dds.mode));
+  if (recorder) {
+    plan.observers.push_back(recorder.get());
+    plan.tap = recorder.get();
+  }
   const LaunchResult r = RunLaunch(plan, stop);
   PrintRun(options.dds, r.metrics, r.stats);
   if (options.dds.bench && !r.agent_rss_kb.empty()) {
@@ -123,6 +134,7 @@ Command MakeLaunchCommand(CLI::App* parent, const Context& context) {
                   "drones per drone_agent process, one thread each (default 1)");
   cmd->add_option("--agent-bin", options->agent_bin,
                   "the drone_agent binary (default: $HEXSWARM_DRONE_AGENT, or beside ground_world)");
+  AddRecordFlag(cmd, &options->record);
   return {cmd, [options](const StopToken& stop) { return Launch(*options, stop); }};
 }
 

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "hexswarm/core/errors.h"
+#include "hexswarm/transport/dds_endpoint_config.h"
 
 namespace hexswarm::cli {
 
@@ -20,6 +21,23 @@ void CheckRecordPath(const std::string& path) {
   if (!dir.empty() && !std::filesystem::is_directory(dir)) {
     throw ConfigError("record", "'" + path + "'", "a file in an existing folder");
   }
+}
+
+run_record::RecorderOptions DdsRecorderOptions(const std::string& program, const RunNaming& naming,
+                                               const std::string& world_vendor,
+                                               const std::string& fleet, const std::string& mode) {
+  const DdsEndpointConfig config = MakeRunConfig(naming, -1);
+  run_record::RecorderOptions o;
+  o.layout.short_range_domain = config.qos.domains.short_range;
+  o.layout.long_range_domain = config.qos.domains.long_range;
+  o.layout.control_domain = config.qos.domains.control;
+  o.layout.zone_prefix = config.qos.partitions.zone_prefix;
+  o.layout.global = config.qos.partitions.global;
+  o.layout.vendor = world_vendor;
+  o.program = program;
+  o.mode = mode;
+  o.vendors = fleet;
+  return o;
 }
 
 std::unique_ptr<run_record::RunRecorder> MakeRecorder(

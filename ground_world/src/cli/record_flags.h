@@ -11,6 +11,7 @@
 
 #include "hexswarm/run_record/record_sink.h"
 #include "hexswarm/run_record/run_recorder.h"
+#include "hexswarm/node/run_config.h"
 #include "hexswarm/scenario/scenario.h"
 
 namespace hexswarm::cli {
@@ -19,6 +20,12 @@ void AddRecordFlag(CLI::App* cmd, std::string* path);
 // Throws ConfigError('record', ...) for a path that is not FILE.mcap or whose
 // folder does not exist, before anything runs.
 void CheckRecordPath(const std::string& path);
+
+// The recorder's options for a DDS run: the run's domains and partitions
+// (from its naming), the world's vendor, the fleet's and the mode.
+run_record::RecorderOptions DdsRecorderOptions(const std::string& program, const RunNaming& naming,
+                                               const std::string& world_vendor,
+                                               const std::string& fleet, const std::string& mode);
 
 // A recorder into `path` (when not empty) and the extra sinks; nullptr when
 // there is neither.

@@ -52,7 +52,8 @@ int Run(const RunOptions& options, const StopToken& stop) {
     feed = std::make_unique<view::LiveFeed>();
     sinks.push_back(std::make_unique<LiveViewSink>(feed.get()));
   }
-  const auto recorder = MakeRecorder(scenario, options.record, std::move(sinks), {});
+  const run_record::RecorderOptions record_options;
+  const auto recorder = MakeRecorder(scenario, options.record, std::move(sinks), record_options);
   if (recorder) {
     sim.AddObserver(recorder.get());
     sim.SetTap(recorder.get());

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "dds_run_flags.h"
+#include "hexswarm/dds_world/tapped_world_link.h"
+#include "record_flags.h"
 #include "hexswarm/dds_world/world_node.h"
 #include "hexswarm/core/errors.h"
 #include "hexswarm/transport/transport_factory.h"
@@ -20,6 +22,7 @@ struct WorldOptions {
   DdsRunFlags dds;
   std::string checkpoint;
   bool resume = false;
+  std::string record;  // FILE.mcap
 };
 
 // How an agent joins this world: its vendor, naming and the same scenario.
@@ -39,15 +42,23 @@ int RunWorld(const WorldOptions& options, const StopToken& stop) {
     throw ConfigError("resume", "(without --checkpoint)", "--checkpoint FILE");
   }
   const std::string vendor = CheckedVendor(options.dds.dds);
+  CheckRecordPath(options.record);
   world_options.log = &std::cerr;
 
   RunNaming naming = options.dds.naming;
   naming.domain_base = ResolveDomainBase(naming.domain_base);
   world_options.start_hint = StartHint(naming, vendor);
   auto link = CreateWorldAgentLink(vendor, MakeRunConfig(naming, -1));
-  WorldNode world(scenario, link.get(), world_options);
+  // The world's view of the run: its state per step and the samples it
+  // publishes and takes.
+  const auto recorder = MakeRecorder(
+      scenario, options.record, {},
+      DdsRecorderOptions("ground_world world", naming, vendor, vendor, options.dds.mode));
+  TappedWorldLink tapped(link.get(), recorder.get());
+  WorldNode world(scenario, recorder ? &tapped : link.get(), world_options);
   const auto progress = MakeProgress("world");
   world.AddObserver(progress.get());
+  if (recorder) world.AddObserver(recorder.get());
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::seconds(options.dds.timeout_s);
   const bool limited = options.dds.timeout_s > 0;
@@ -71,6 +82,7 @@ Command MakeWorldCommand(CLI::App* parent, const Context& context) {
                   "write the run's state to FILE after every step");
   cmd->add_flag("--resume", options->resume,
                 "start from the --checkpoint FILE if it exists (a restarted world)");
+  AddRecordFlag(cmd, &options->record);
   return {cmd, [options](const StopToken& stop) { return RunWorld(*options, stop); }};
 }
 

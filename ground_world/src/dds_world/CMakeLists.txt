@@ -4,6 +4,7 @@ add_library(hexswarm_dds_world
   world_node.cc
   agent_processes.cc
   launch.cc
+  tapped_world_link.cc
 )
 add_library(hexswarm::dds_world ALIAS hexswarm_dds_world)
 target_link_libraries(hexswarm_dds_world

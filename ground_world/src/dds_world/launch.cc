@@ -5,6 +5,7 @@
 
 #include "hexswarm/core/errors.h"
 #include "hexswarm/dds_world/agent_processes.h"
+#include "hexswarm/dds_world/tapped_world_link.h"
 #include "hexswarm/transport/transport_factory.h"
 #include "hexswarm/transport/vendor_registry.h"
 
@@ -29,7 +30,8 @@ std::vector<AgentGroup> AgentGroups(const std::string& fleet, int drones, int pe
 
 LaunchResult RunLaunch(const LaunchPlan& plan, const StopToken& stop) {
   auto link = CreateWorldAgentLink(plan.world_vendor, MakeRunConfig(plan.naming, -1));
-  WorldNode world(plan.scenario, link.get(), plan.world);
+  TappedWorldLink tapped(link.get(), plan.tap);
+  WorldNode world(plan.scenario, plan.tap != nullptr ? &tapped : link.get(), plan.world);
   for (RunObserver* o : plan.observers) world.AddObserver(o);
   AgentProcesses agents;  // torn down on every way out of this scope
   for (const auto& argv : plan.agents) agents.Start(argv);

@@ -3,7 +3,6 @@
 add_library(hexswarm_run_record
   mcap_record_sink.cc
   run_recorder.cc
-  recording_world_link.cc
   run_recording.cc
 )
 add_library(hexswarm::run_record ALIAS hexswarm_run_record)

@@ -11,6 +11,7 @@
 #include "hexswarm/app/stop_token.h"
 #include "hexswarm/dds_world/world_node.h"
 #include "hexswarm/node/run_config.h"
+#include "hexswarm/world/message_tap.h"
 #include "hexswarm/world/run_metrics.h"
 
 namespace hexswarm {
@@ -33,6 +34,7 @@ struct LaunchPlan {
   std::vector<std::vector<std::string>> agents;  // each agent process's argv
   int timeout_s = 0;                             // 0: the world's own timeouts only
   std::vector<RunObserver*> observers;           // told about every step (not owned)
+  MessageTap* tap = nullptr;  // sees what the world publishes and takes (not owned)
 };
 
 struct LaunchResult {

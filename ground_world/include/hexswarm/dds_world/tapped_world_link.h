@@ -1,8 +1,8 @@
 // The world's link to its agents, with every sample the world publishes or
 // takes shown to a MessageTap as well (a recording of what the world node
 // sees). Forwards everything unchanged.
-#ifndef HEXSWARM_RUN_RECORD_RECORDING_WORLD_LINK_H_
-#define HEXSWARM_RUN_RECORD_RECORDING_WORLD_LINK_H_
+#ifndef HEXSWARM_DDS_WORLD_TAPPED_WORLD_LINK_H_
+#define HEXSWARM_DDS_WORLD_TAPPED_WORLD_LINK_H_
 
 #include <mutex>
 #include <string>
@@ -11,12 +11,12 @@
 #include "hexswarm/transport/world_link.h"
 #include "hexswarm/world/message_tap.h"
 
-namespace hexswarm::run_record {
+namespace hexswarm {
 
-class RecordingWorldLink final : public WorldAgentLink {
+class TappedWorldLink final : public WorldAgentLink {
  public:
   // Neither is owned; both must outlive this link.
-  RecordingWorldLink(WorldAgentLink* link, MessageTap* tap) : link_(link), tap_(tap) {}
+  TappedWorldLink(WorldAgentLink* link, MessageTap* tap) : link_(link), tap_(tap) {}
 
   void PublishTick(const Tick& tick) override;
   void PublishObservation(const Observation& observation) override;
@@ -33,6 +33,6 @@ class RecordingWorldLink final : public WorldAgentLink {
   std::mutex mu_;  // the tap is called from one thread at a time
 };
 
-}  // namespace hexswarm::run_record
+}  // namespace hexswarm
 
-#endif  // HEXSWARM_RUN_RECORD_RECORDING_WORLD_LINK_H_
+#endif  // HEXSWARM_DDS_WORLD_TAPPED_WORLD_LINK_H_
