@@ -43,6 +43,14 @@ foreach(_node_test ws_client browser)
     SKIP_RETURN_CODE 77)
 endforeach()
 
+# The same against the commands: `ground_world view FILE.mcap` of a
+# `run --record`, and `run --view`.
+add_test(NAME view_command_test
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_node_test.sh command $<TARGET_FILE:ground_world>
+          ${CMAKE_CURRENT_BINARY_DIR}/command)
+set_tests_properties(view_command_test PROPERTIES LABELS integration TIMEOUT 300
+  SKIP_RETURN_CODE 77)
+
 # A benchmark (prints figures; not a test): what a live view costs the run.
 add_executable(view_publish_bench view_publish_bench.cc)
 target_link_libraries(view_publish_bench PRIVATE hexswarm::view hexswarm_view_test_support

@@ -14,6 +14,7 @@ add_library(hexswarm_ground_world_cli
   doctor_command.cc
   record_flags.cc
   replay_command.cc
+  view_command.cc
   live_view_sink.cc
 )
 # doctor checks the source tree's test packages too.

@@ -17,6 +17,7 @@
 #include "replay_command.h"
 #include "run_command.h"
 #include "sweep_command.h"
+#include "view_command.h"
 #include "sweep_merge_command.h"
 #include "world_command.h"
 
@@ -40,6 +41,7 @@ int RunGroundWorld(int argc, char** argv, const AlgorithmTable& algorithms) {
   commands.push_back(MakeLaunchCommand(&app, context));
   commands.push_back(MakeDoctorCommand(&app, context));
   commands.push_back(MakeReplayCommand(&app, context));
+  commands.push_back(MakeViewCommand(&app, context));
   return ParseAndRun("ground_world", &app, argc, argv, [&] {
     for (const auto& command : commands) {
       if (command.app->parsed()) return command.run(stop);
