@@ -169,3 +169,32 @@ TEST(RunRecorder, AnInterruptedRunIsClosedReadable) {
 
 }  // namespace
 }  // namespace hexswarm::run_record
+
+namespace hexswarm::run_record {
+namespace {
+
+// The metrics' coverage curve (the step at each 5%) against the coverage
+// recorded after every step.
+TEST(RunRecorder, CoverageCurveAgreesWithTheRecordedSteps) {
+  const Scenario s = Small();
+  TempFile file("curve.mcap");
+  const RunMetrics m = RecordRun(s, file.path());
+  const Recording r = ReadRecording(file.path(), false);
+  ASSERT_EQ(m.coverage_steps.size(), 20u);
+  for (int k = 0; k < 20; ++k) {
+    Step first = -1;
+    for (const RecordedStep& st : r.steps) {
+      // 20 visited >= (k + 1) free, from the six-decimal coverage.
+      if (st.coverage_percent + 1e-6 >= 5.0 * (k + 1)) {
+        first = st.step;
+        break;
+      }
+    }
+    EXPECT_EQ(m.coverage_steps[k], first) << 5 * (k + 1) << "%";
+  }
+  EXPECT_EQ(m.coverage_steps[17], m.steps_to_90pct);
+  if (m.finished) EXPECT_EQ(m.coverage_steps[19], m.steps);
+}
+
+}  // namespace
+}  // namespace hexswarm::run_record

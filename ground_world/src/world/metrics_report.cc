@@ -45,6 +45,14 @@ std::string MetricsToJson(const RunMetrics& m) {
   j["reexplored_per_cell"] = static_cast<double>(m.redundant_visits) / std::max(1, m.free_cells);
   j["max_visits"] = m.max_visits;
   j["steps_to_90pct"] = m.steps_to_90pct;
+  // The step at each 5% of coverage, null where the run never got there.
+  nlohmann::ordered_json curve = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < m.coverage_steps.size(); ++k) {
+    const int step = m.coverage_steps[k];
+    curve.push_back({{"percent", 5 * static_cast<int>(k + 1)},
+                     {"step", step >= 0 ? nlohmann::ordered_json(step) : nlohmann::ordered_json()}});
+  }
+  j["coverage_curve"] = curve;
   j["path_length"] = {{"per_drone", m.path_length}, {"total", m.path_length_total}};
   j["messages"] = {{"short_range", m.traffic.short_range_messages},
                    {"long_range", m.traffic.long_range_messages}};

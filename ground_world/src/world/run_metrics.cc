@@ -21,6 +21,7 @@ RunMetrics Summarize(const Scenario& scenario, int max_steps, const World& world
       static_cast<double>(run.total_visits()) / std::max(1, world.free_cells());
   m.max_visits = *std::max_element(run.visits().begin(), run.visits().end());
   m.steps_to_90pct = run.steps_to_90pct();
+  m.coverage_steps.assign(run.coverage_steps().begin(), run.coverage_steps().end());
   m.path_length = run.path_lengths();
   for (auto p : m.path_length) m.path_length_total += p;
   m.refused_moves = run.refused_moves();

@@ -38,7 +38,8 @@ std::string CheckpointText(const WorldRun::State& s) {
                             {"hash", s.hash},
                             {"positions", s.positions},
                             {"visits", s.visits},
-                            {"path_lengths", s.path_lengths}};
+                            {"path_lengths", s.path_lengths},
+                            {"coverage_steps", s.coverage_steps}};
   return j.dump() + "\n";
 }
 
@@ -61,6 +62,7 @@ WorldRun::State ParseCheckpoint(const std::string& text) {
   s.positions = Field<std::vector<CellIndex>>(j, "positions");
   s.visits = Field<std::vector<std::uint32_t>>(j, "visits");
   s.path_lengths = Field<std::vector<std::uint32_t>>(j, "path_lengths");
+  if (j.contains("coverage_steps")) s.coverage_steps = Field<std::vector<Step>>(j, "coverage_steps");
   return s;
 }
 

@@ -11,7 +11,17 @@ WorldRun::WorldRun(const World& world, std::vector<CellIndex> starts)
       path_length_(positions_.size(), 0) {
   for (CellIndex c : positions_) Visit(c);
   if (10 * visited_free_ >= 9 * world_->free_cells()) steps_to_90_ = 0;
+  NoteCoverage();
   HashPositions();
+}
+
+void WorldRun::NoteCoverage() {
+  for (int k = 0; k < kCoverageSteps; ++k) {
+    // visited / free >= 5 (k + 1) / 100, in integers.
+    if (coverage_steps_[k] < 0 && 20 * visited_free_ >= (k + 1) * world_->free_cells()) {
+      coverage_steps_[k] = step_;
+    }
+  }
 }
 
 Observation WorldRun::Observe(DroneId d, bool link_up) const {
@@ -61,11 +71,13 @@ void WorldRun::ApplyMoves(const std::vector<Move>& moves) {
   if (steps_to_90_ < 0 && 10 * visited_free_ >= 9 * world_->free_cells()) {
     steps_to_90_ = step_;
   }
+  NoteCoverage();
   HashPositions();
 }
 
 WorldRun::State WorldRun::Snapshot() const {
-  return {step_, positions_, visits_, path_length_, refused_moves_, steps_to_90_, hash_};
+  return {step_, positions_, visits_, path_length_, refused_moves_, steps_to_90_, hash_,
+          coverage_steps_};
 }
 
 void WorldRun::Restore(const State& state) {
@@ -82,6 +94,9 @@ void WorldRun::Restore(const State& state) {
   refused_moves_ = state.refused_moves;
   steps_to_90_ = state.steps_to_90pct;
   hash_ = state.hash;
+  coverage_steps_ = state.coverage_steps.size() == static_cast<std::size_t>(kCoverageSteps)
+                        ? state.coverage_steps
+                        : std::vector<Step>(kCoverageSteps, -1);
   visited_free_ = 0;
   total_visits_ = 0;
   for (std::uint32_t v : visits_) {

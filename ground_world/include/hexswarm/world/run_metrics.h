@@ -32,6 +32,7 @@ struct RunMetrics {
   double mean_visits_per_cell = 0;     // total visits / free cells
   std::uint32_t max_visits = 0;
   int steps_to_90pct = -1;
+  std::vector<int> coverage_steps;  // WorldRun::coverage_steps(): 5%, 10%, ... 100%
   std::vector<std::uint32_t> path_length;
   std::uint64_t path_length_total = 0;
   TrafficStats traffic;

@@ -35,6 +35,10 @@ class WorldRun {
   std::uint64_t refused_moves() const { return refused_moves_; }
   // First step after which at least 90% of the free cells were visited; -1.
   Step steps_to_90pct() const { return steps_to_90_; }
+  // The coverage curve: entry k is the first step after which at least
+  // 5 (k + 1) % of the free cells were visited (k = 0..19), -1 while not yet.
+  static constexpr int kCoverageSteps = 20;
+  const std::vector<Step>& coverage_steps() const { return coverage_steps_; }
   std::uint64_t trajectory_hash() const { return hash_; }
 
   // Everything that changes during a run, for a world checkpoint
@@ -47,6 +51,7 @@ class WorldRun {
     std::uint64_t refused_moves = 0;
     Step steps_to_90pct = -1;
     std::uint64_t hash = 0;
+    std::vector<Step> coverage_steps;  // empty: not known (an older checkpoint)
   };
   State Snapshot() const;
   // Throws ConfigError when the state does not fit this world.
@@ -55,6 +60,7 @@ class WorldRun {
  private:
   void Visit(CellIndex c);
   void HashPositions();
+  void NoteCoverage();
 
   const World* world_;
   std::vector<CellIndex> positions_;
@@ -65,6 +71,7 @@ class WorldRun {
   std::uint64_t refused_moves_ = 0;
   Step step_ = 0;
   Step steps_to_90_ = -1;
+  std::vector<Step> coverage_steps_ = std::vector<Step>(kCoverageSteps, -1);
   std::uint64_t hash_ = 0xcbf29ce484222325ULL;  // FNV-1a offset basis
 };
 
