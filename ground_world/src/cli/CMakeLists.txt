@@ -12,6 +12,10 @@ add_library(hexswarm_ground_world_cli
   plot_command.cc
   drill_command.cc
   doctor_command.cc
+  record_flags.cc
+  replay_command.cc
+  view_command.cc
+  live_view_sink.cc
 )
 add_library(hexswarm::ground_world_cli ALIAS hexswarm_ground_world_cli)
 target_include_directories(hexswarm_ground_world_cli PUBLIC
@@ -19,6 +23,6 @@ target_include_directories(hexswarm_ground_world_cli PUBLIC
 target_link_libraries(hexswarm_ground_world_cli
   PUBLIC hexswarm::core
   PRIVATE hexswarm::sim hexswarm::scenario_flags hexswarm::app hexswarm::dds_world
-    hexswarm::transport_dds hexswarm::sweep hexswarm::drill hexswarm::doctor
-    hexswarm::install_paths CLI11::CLI11
+    hexswarm::transport_dds hexswarm::sweep hexswarm::drill hexswarm::doctor hexswarm::run_record
+    hexswarm::view hexswarm::mcap hexswarm::install_paths fmt::fmt CLI11::CLI11
     hexswarm::warnings)
