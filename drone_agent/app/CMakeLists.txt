@@ -9,6 +9,7 @@ add_library(hexswarm_app
   src/cli_main.cc
   src/stop_token.cc
   src/progress_line.cc
+  src/log.cc
   src/version.cc
   ${CMAKE_CURRENT_BINARY_DIR}/generated/version_info.cc
   src/process.cc

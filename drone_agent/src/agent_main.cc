@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include "hexswarm/app/cli_main.h"
+#include "hexswarm/app/log.h"
 #include "hexswarm/app/stop_token.h"
 #include "hexswarm/app/version.h"
 #include "hexswarm/core/errors.h"
@@ -36,6 +37,7 @@ struct AgentFlags {
   hexswarm::RunNaming naming;
   bool verbose = false;
   bool rejoin = false;
+  hexswarm::Log log{&std::cerr};
 };
 
 // One drone: its own participants (Cyclone shares one domain instance per
@@ -49,19 +51,31 @@ int RunOne(const AgentFlags& flags, const hexswarm::Scenario& scenario, const he
   options.scenario_hash = fingerprint.hash;
   options.scenario = fingerprint.text;
   const hexswarm::DdsEndpointConfig config = hexswarm::MakeRunConfig(flags.naming, id);
+  if (flags.log.Enabled(hexswarm::LogLevel::kDebug)) {
+    std::string files;
+    for (const auto& [name, path] : config.vendor_files) files += " " + name + "=" + path;
+    flags.log.Debug("drone_agent " + std::to_string(id) + ": vendor " + vendor + ", domains " +
+                    std::to_string(config.qos.domains.short_range) + "/" +
+                    std::to_string(config.qos.domains.long_range) + "/" +
+                    std::to_string(config.qos.domains.control) + ", partitions " +
+                    config.qos.partitions.global + "; discovery " +
+                    hexswarm::DiscoveryText(flags.naming.discovery) + "; vendor files" + files);
+  }
   auto transport = hexswarm::CreateSwarmTransport(vendor, config);
   auto link = hexswarm::CreateAgentWorldLink(vendor, config);
   hexswarm::AgentNode node(grid, scenario.agent, id, scenario.drones, scenario.seed,
-                           transport.get(), link.get(), options, &std::cerr);
+                           transport.get(), link.get(), options,
+                           flags.log.Stream(hexswarm::LogLevel::kWarn));
   const hexswarm::AgentNodeResult r = node.Run(stop.flag());
-  if (flags.verbose || r.dropped() > 0 || r.gather_timeouts > 0) {
+  const bool troubled = r.dropped() > 0 || r.gather_timeouts > 0;
+  if (flags.verbose || troubled) {
     std::ostringstream line;  // one write: agents share the launcher's stderr
     line << "drone_agent " << id << " (" << vendor << "): " << r.steps
               << " steps, dropped " << r.dropped() << " (bad_cell " << r.drops.bad_cell
               << ", bad_sender " << r.drops.bad_sender << ", stale " << r.drops.stale
               << ", oversize " << r.drops.oversize << ", bad_step " << r.bad_step
               << "), gather timeouts " << r.gather_timeouts << "\n";
-    std::cerr << line.str() << std::flush;
+    flags.log.Write(troubled ? hexswarm::LogLevel::kWarn : hexswarm::LogLevel::kInfo, line.str());
   }
   switch (r.end) {
     case hexswarm::AgentNodeResult::End::kRunOver: return hexswarm::ExitCode::kOk;
@@ -155,6 +169,7 @@ int main(int argc, char** argv) {
       [&flags](const std::string& v) { flags.naming.discovery = hexswarm::ParseDiscovery(v); },
       hexswarm::kDiscoveryHelp);
   app.add_flag("--verbose", flags.verbose, "print the drop counts at the end");
+  hexswarm::AddLogLevelFlag(&app, &flags.log);
   app.add_flag("--rejoin", flags.rejoin,
                "restarted agent: get the map back from the peers (resync) and number messages after the step");
   hexswarm::AddScenarioFlags(&app, &flags.scenario);

@@ -37,6 +37,30 @@ TEST(Newcomer, AWorldWithoutAgentsSaysWhomItWaitsForAndGivesUpNamingThem) {
   EXPECT_NE(f.err.find("; never heard drones 0-2"), std::string::npos) << f.err;
 }
 
+// --log-level: error keeps only the failure; debug adds the configuration.
+TEST(Newcomer, TheLogLevelChoosesWhatStderrSays) {
+  const auto run = [](const std::string& level, const std::string& name) {
+    const Naming n = NamingFor(name);
+    std::vector<std::string> args{HEXSWARM_GROUND_WORLD, "world", "--dds", "cyclonedds",
+                                  "--domain-base", std::to_string(n.domain_base),
+                                  "--run-name", n.run_name, "--timeout", "4",
+                                  "--log-level", level};
+    const auto s = Scenario();
+    args.insert(args.end(), s.begin(), s.end());
+    return Collect(Spawn(args), std::chrono::seconds(60));
+  };
+  const Finished quiet = run("error", "logerror");
+  ASSERT_TRUE(quiet.exited) << quiet.err;
+  EXPECT_EQ(quiet.exit_code, 1) << quiet.err;
+  EXPECT_EQ(quiet.err.find("world: waiting for agents, heard"), std::string::npos) << quiet.err;
+  EXPECT_NE(quiet.err.find("never heard drones 0-2"), std::string::npos) << quiet.err;
+  const Finished debug = run("debug", "logdebug");
+  ASSERT_TRUE(debug.exited) << debug.err;
+  EXPECT_NE(debug.err.find("world: waiting for agents, heard"), std::string::npos) << debug.err;
+  EXPECT_NE(debug.err.find("world: vendor cyclonedds, domains"), std::string::npos) << debug.err;
+  EXPECT_NE(debug.err.find("vendor files"), std::string::npos) << debug.err;
+}
+
 TEST(Newcomer, LaunchShowsItsProgressOnStderrAndKeepsStdoutForTheResult) {
   const Naming n = NamingFor("progress");
   std::vector<std::string> args{HEXSWARM_GROUND_WORLD, "launch", "--dds", "cyclonedds", "--json",

@@ -193,7 +193,9 @@ TEST(RunRecorder, CoverageCurveAgreesWithTheRecordedSteps) {
     EXPECT_EQ(m.coverage_steps[k], first) << 5 * (k + 1) << "%";
   }
   EXPECT_EQ(m.coverage_steps[17], m.steps_to_90pct);
-  if (m.finished) EXPECT_EQ(m.coverage_steps[19], m.steps);
+  if (m.finished) {
+    EXPECT_EQ(m.coverage_steps[19], m.steps);
+  }
 }
 
 }  // namespace

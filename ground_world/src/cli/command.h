@@ -8,17 +8,21 @@
 #define HEXSWARM_GROUND_WORLD_CLI_COMMAND_H_
 
 #include <functional>
+#include <iostream>
 
 #include <CLI/CLI.hpp>
 
+#include "hexswarm/app/log.h"
 #include "hexswarm/app/stop_token.h"
 #include "hexswarm/core/algorithm.h"
 
 namespace hexswarm::cli {
 
-// What every command may read: the tables the program runs with.
+// What every command may read: the tables the program runs with, and its
+// log (stderr, at the --log-level given).
 struct Context {
   AlgorithmTable algorithms;  // the scenario loader's and the sweep's
+  Log log{&std::cerr};
 };
 
 struct Command {

@@ -49,6 +49,7 @@ WorldNodeOptions WorldOptionsFrom(const DdsRunFlags& flags) {
     throw ConfigError("rate", std::to_string(flags.rate_hz), "0 < rate <= 10000 ticks/s");
   }
   o.rate_hz = flags.rate_hz;
+  if (flags.log != nullptr) o.log = flags.log->Stream(LogLevel::kInfo);
   if (flags.timeout_s < 0) {
     throw ConfigError("timeout", std::to_string(flags.timeout_s), "seconds >= 0 (0: never)");
   }
@@ -67,8 +68,24 @@ std::string CheckedVendor(const std::string& name) {
   }
 }
 
-std::unique_ptr<RunProgress> MakeProgress(const char* who) {
-  return std::make_unique<RunProgress>(&std::cerr, IsTerminal(2), who);
+std::unique_ptr<RunProgress> MakeProgress(const char* who, const Log& log) {
+  std::ostream* out = log.Stream(LogLevel::kInfo);
+  if (out == nullptr) return nullptr;
+  return std::make_unique<RunProgress>(out, IsTerminal(2), who);
+}
+
+void LogRunNaming(const Log& log, const char* who, const std::string& vendor,
+                  const RunNaming& naming) {
+  if (!log.Enabled(LogLevel::kDebug)) return;
+  const DdsEndpointConfig c = MakeRunConfig(naming, -1);
+  std::string files;
+  for (const auto& [name, path] : c.vendor_files) files += " " + name + "=" + path;
+  log.Debug(std::string(who) + ": vendor " + vendor + ", domains " +
+            std::to_string(c.qos.domains.short_range) + " (short range), " +
+            std::to_string(c.qos.domains.long_range) + " (long range), " +
+            std::to_string(c.qos.domains.control) + " (world link); partitions " +
+            c.qos.partitions.global + ", " + c.qos.partitions.zone_prefix + "*; discovery " +
+            DiscoveryText(naming.discovery) + "; vendor files" + files);
 }
 
 void PrintRun(const DdsRunFlags& flags, const RunMetrics& m, const WorldNodeStats& s) {

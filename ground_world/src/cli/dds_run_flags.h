@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "hexswarm/app/log.h"
 #include "hexswarm/dds_world/world_node.h"
 #include "hexswarm/node/run_config.h"
 #include "hexswarm/world/run_metrics.h"
@@ -23,6 +24,7 @@ struct DdsRunFlags {
   bool json = false;
   bool bench = false;
   int timeout_s = 0;  // 0: the world's own timeouts only
+  const Log* log = nullptr;  // the program's (Context::log)
 };
 
 void AddDdsRunFlags(CLI::App* cmd, DdsRunFlags* flags, bool allow_mixed);
@@ -32,8 +34,12 @@ WorldNodeOptions WorldOptionsFrom(const DdsRunFlags& flags);
 // was not built or is unknown (never a fallback).
 std::string CheckedVendor(const std::string& name);
 
-// The progress line of a DDS run on stderr (`who`: "launch", "world").
-std::unique_ptr<RunProgress> MakeProgress(const char* who);
+// The progress line of a DDS run on stderr (`who`: "launch", "world");
+// nullptr when the log level is below info.
+std::unique_ptr<RunProgress> MakeProgress(const char* who, const Log& log);
+// The run's configuration, at debug level.
+void LogRunNaming(const Log& log, const char* who, const std::string& vendor,
+                  const RunNaming& naming);
 
 // Prints the metrics like `ground_world run` (and the bench figures to stderr).
 void PrintRun(const DdsRunFlags& flags, const RunMetrics& metrics, const WorldNodeStats& stats);

@@ -32,6 +32,7 @@ struct DrillFlags {
   drill::DrillOptions options;
   bool json = false;
   bool keep = false;
+  const Log* log = nullptr;  // the program's
 };
 
 // Faults that need tc netem are refused before anything starts where the
@@ -89,12 +90,17 @@ int RunDrillCommand(DrillFlags flags, const StopToken& stop) {
   CheckKernelFor(spec);
   mkdir(o.work_dir.c_str(), 0755);
   // On a terminal a line redrawn in place, else a plain line every 5 s.
-  ProgressLine progress(&std::cerr, IsTerminal(2), 5.0);
-  o.on_progress = [&progress, &spec](const drill::DrillProgress& p) {
-    progress.Update([&] { return ProgressText(spec.name, p); });
-  };
+  std::ostream* progress_out = flags.log->Stream(LogLevel::kInfo);
+  ProgressLine progress(progress_out, progress_out != nullptr && IsTerminal(2), 5.0);
+  if (progress_out != nullptr) {
+    o.on_progress = [&progress, &spec](const drill::DrillProgress& p) {
+      progress.Update([&] { return ProgressText(spec.name, p); });
+    };
+  }
   drill::DrillResult result = drill::RunDrill(spec, o, stop);
-  progress.Finish(ProgressText(spec.name, {"done", result.timeline_s, spec.duration_s, {}}));
+  if (progress_out != nullptr) {
+    progress.Finish(ProgressText(spec.name, {"done", result.timeline_s, spec.duration_s, {}}));
+  }
   KeepOrRemove(flags, named_work_dir, &result);
   if (flags.json) {
     std::cout << drill::ResultToJson(result).dump(2) << "\n";
@@ -107,8 +113,9 @@ int RunDrillCommand(DrillFlags flags, const StopToken& stop) {
 
 }  // namespace
 
-Command MakeDrillCommand(CLI::App* parent, const Context& /*context*/) {
+Command MakeDrillCommand(CLI::App* parent, const Context& context) {
   auto flags = std::make_shared<DrillFlags>();
+  flags->log = &context.log;
   CLI::App* app = parent->add_subcommand("drill", "run a network-failure drill on separate hosts");
   app->add_option("file", flags->file, "drill YAML (deploy/drills/)")->required();
   app->add_option("--hosts", flags->options.hosts, "netns | podman")

@@ -25,9 +25,12 @@ namespace hexswarm::cli {
 
 int RunGroundWorld(int argc, char** argv, const AlgorithmTable& algorithms) {
   const StopToken stop;  // before any thread starts
-  const Context context{algorithms};
+  Context context{algorithms};
   CLI::App app{"hexswarm ground_world: simulate, launch and evaluate drone swarms"};
   app.require_subcommand(1);
+  // --log-level before or after the command (subcommands inherit fallthrough).
+  AddLogLevelFlag(&app, &context.log);
+  app.fallthrough();
   app.set_version_flag("--version",
                        [] { return VersionLine("ground_world", AvailableVendors()); });
   // Each command lives in its own file and registers here with one line.

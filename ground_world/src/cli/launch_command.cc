@@ -36,7 +36,8 @@ std::vector<std::string> AgentArgs(const LaunchOptions& o, const std::string& bi
                              o.dds.mode,   "--domain-base", std::to_string(naming.domain_base),
                              "--run-name", naming.run_name, "--qos-dir",
                              naming.qos_dir, "--discovery",
-                             DiscoveryText(naming.discovery)};
+                             DiscoveryText(naming.discovery), "--log-level",
+                             LogLevelName(o.dds.log->level())};
   if (!o.scenario.config.empty()) {
     a.push_back("--config");
     a.push_back(o.scenario.config);
@@ -68,7 +69,6 @@ LaunchPlan Plan(LaunchOptions options) {
   LaunchPlan plan;
   plan.scenario = LoadFromFlags(options.scenario, *options.algorithms);
   plan.world = WorldOptionsFrom(options.dds);
-  plan.world.log = &std::cerr;
   plan.world.start_hint = "the agents' own errors are above";
   plan.timeout_s = options.dds.timeout_s;
   // A vendor, or a mixed fleet over the registry (the world on its first).
@@ -80,6 +80,7 @@ LaunchPlan Plan(LaunchOptions options) {
   plan.naming.domain_base = ResolveDomainBase(plan.naming.domain_base);
   if (plan.naming.domain_base < 0) plan.naming.domain_base = DomainBaseFor(static_cast<int>(getpid()));
   if (plan.naming.run_name.empty()) plan.naming.run_name = "hx" + std::to_string(getpid());
+  LogRunNaming(*options.dds.log, "launch", fleet, plan.naming);
   for (const AgentGroup& g : AgentGroups(fleet, plan.scenario.drones, options.per_process)) {
     plan.agents.push_back(AgentArgs(options, bin, g, plan.naming));
   }
@@ -89,8 +90,8 @@ LaunchPlan Plan(LaunchOptions options) {
 int Launch(const LaunchOptions& options, const StopToken& stop) {
   CheckRecordPath(options.record);
   LaunchPlan plan = Plan(options);
-  const auto progress = MakeProgress("launch");
-  plan.observers.push_back(progress.get());
+  const auto progress = MakeProgress("launch", *options.dds.log);
+  if (progress) plan.observers.push_back(progress.get());
   const auto recorder =
       MakeRecorder(plan.scenario, options.record, {},
                    DdsRecorderOptions("ground_world launch", plan.naming, plan.world_vendor,
@@ -128,6 +129,7 @@ Command MakeLaunchCommand(CLI::App* parent, const Context& context) {
       "launch", "Run the world and N drone_agent processes over DDS on this machine");
   AddScenarioFlags(cmd, &options->scenario, context.algorithms);
   options->algorithms = &context.algorithms;
+  options->dds.log = &context.log;
   AddDdsRunFlags(cmd, &options->dds, true);
   cmd->add_option("--agents", options->agents,
                   "number of drones, each a drone_agent (the same as --drones: give either)");

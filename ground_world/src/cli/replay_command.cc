@@ -19,6 +19,7 @@ namespace {
 
 struct ReplayOptions {
   const AlgorithmTable* algorithms = nullptr;  // the program's
+  const Log* log = nullptr;                   // the program's
   std::string file;
   int step = -1;  // -1: the last
   std::vector<std::string> render;
@@ -152,7 +153,7 @@ void Render(const ReplayOptions& o, const run_record::Recording& r) {
                             scenario.drones, scenario.seed);
   state.subtitle = fmt::format("step {} of {}: coverage {:.1f}%", step, last, at->coverage_percent);
   for (const std::string& written : sweep::RenderPicture(sweep::PictureOf(state, paths), o.render)) {
-    std::cerr << "ground_world: map at step " << step << " written to " << written << "\n";
+    o.log->Info("ground_world: map at step " + std::to_string(step) + " written to " + written);
   }
 }
 
@@ -172,6 +173,7 @@ int Replay(const ReplayOptions& o) {
 Command MakeReplayCommand(CLI::App* parent, const Context& context) {
   auto options = std::make_shared<ReplayOptions>();
   options->algorithms = &context.algorithms;
+  options->log = &context.log;
   CLI::App* cmd = parent->add_subcommand(
       "replay", "Read a recording (FILE.mcap of run/world/launch --record): its summary, the map "
                 "at any step, the trajectory hash checked");

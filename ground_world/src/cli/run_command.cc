@@ -23,6 +23,7 @@ namespace {
 struct RunOptions {
   ScenarioFlags scenario;
   const AlgorithmTable* algorithms = nullptr;  // the program's
+  const Log* log = nullptr;                   // the program's
   bool json = false;
   std::vector<std::string> render;  // map pictures, .png or .svg
   std::string record;               // FILE.mcap
@@ -61,8 +62,8 @@ int Run(const RunOptions& options, const StopToken& stop) {
   if (feed) {
     service = std::make_unique<view::ViewService>(options.view_options, *feed);
     const std::string url = service->Url();
-    std::cerr << "view: page at " << url << " ; Foxglove: open connection ws://"
-              << url.substr(7, url.size() - 8) << std::endl;
+    options.log->Info("view: page at " + url + " ; Foxglove: open connection ws://" +
+                      url.substr(7, url.size() - 8));
   }
   const bool paced = options.view && options.view_rate > 0;
   const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -81,11 +82,11 @@ int Run(const RunOptions& options, const StopToken& stop) {
   std::cout << (options.json ? MetricsToJson(metrics) + "\n" : MetricsSummary(metrics));
   std::cout.flush();
   for (const std::string& written : sweep::RenderMap(sim, metrics, paths, options.render)) {
-    std::cerr << "ground_world: map written to " << written << "\n";
+    options.log->Info("ground_world: map written to " + written);
   }
-  if (!options.record.empty()) std::cerr << "ground_world: recorded to " << options.record << "\n";
+  if (!options.record.empty()) options.log->Info("ground_world: recorded to " + options.record);
   if (service) {
-    std::cerr << "view: the run is over; serving its last step until Ctrl-C" << std::endl;
+    options.log->Info("view: the run is over; serving its last step until Ctrl-C");
     while (!stop.stopped()) std::this_thread::sleep_for(options.view_options.poll);
     service->Stop();
   }
@@ -100,6 +101,7 @@ Command MakeRunCommand(CLI::App* parent, const Context& context) {
       "run", "Run one in-process simulation (default: whrnn-src, 40x40 hex, 25 drones)");
   AddScenarioFlags(cmd, &options->scenario, context.algorithms);
   options->algorithms = &context.algorithms;
+  options->log = &context.log;
   cmd->add_flag("--json", options->json, "print the metrics as JSON");
   cmd->add_option("--render", options->render,
                   "draw the map at the end of the run (obstacles, visit counts, subareas, "

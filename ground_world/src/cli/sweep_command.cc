@@ -21,6 +21,7 @@ struct SweepCommandOptions {
   bool quiet = false;
   bool plan = false;
   const AlgorithmTable* algorithms = nullptr;  // the program's
+  const Log* log = nullptr;                   // the program's
 };
 
 // --plan: the runs of each cell of the shard, as CSV, without running them.
@@ -62,7 +63,7 @@ int RunSweepCommand(const SweepCommandOptions& o, const StopToken& stop) {
   options.out_dir = o.out.empty() ? "sweep-" + o.preset : o.out;
   options.jobs = o.jobs;
   options.resume = o.resume;
-  options.progress = !o.quiet;
+  options.progress = !o.quiet && o.log->Enabled(LogLevel::kInfo);
   ParseShard(o.shard, &options.shard_index, &options.shard_count);
   if (o.jobs < 0) throw ConfigError("jobs", std::to_string(o.jobs), "0 (every core) or more");
   if (o.plan) return PrintPlan(plan, options.shard_index, options.shard_count);
@@ -75,7 +76,7 @@ int RunSweepCommand(const SweepCommandOptions& o, const StopToken& stop) {
     }
   }
 
-  const sweep::SweepOutcome outcome = sweep::RunSweep(plan, options, &stop.flag(), &std::cerr);
+  const sweep::SweepOutcome outcome = sweep::RunSweep(plan, options, &stop.flag(), o.log->Stream(LogLevel::kInfo));
   switch (outcome.status) {
     case sweep::SweepStatus::kInterrupted:
       std::cerr << "sweep interrupted: " << outcome.already_done + outcome.ran << " of "
@@ -107,6 +108,7 @@ int RunSweepCommand(const SweepCommandOptions& o, const StopToken& stop) {
 Command MakeSweepCommand(CLI::App* parent, const Context& context) {
   auto o = std::make_shared<SweepCommandOptions>();
   o->algorithms = &context.algorithms;
+  o->log = &context.log;
   CLI::App* cmd = parent->add_subcommand(
       "sweep", "Grid search and held-out evaluation of the paper's Table 1 (Figs. 7-9)");
   cmd->add_option("--preset", o->preset, "tiny, quick, reduced, paper or full")

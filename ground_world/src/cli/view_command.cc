@@ -14,12 +14,13 @@ struct ViewCommandOptions {
   std::string file;
   view::ViewOptions view;
   view::ReplayOptions replay;
+  const Log* log = nullptr;  // the program's
 };
 
 // A refused file is an McapError, which carries its exit code (2).
 int Serve(const ViewCommandOptions& o, const StopToken& stop) {
   view::ReplaySource source(o.file, o.replay);
-  for (const std::string& w : source.warnings()) std::cerr << "ground_world view: " << w << "\n";
+  for (const std::string& w : source.warnings()) o.log->Warn("ground_world view: " + w);
   std::cout << "replay: " << o.file << ": " << source.channels().size() << " channels, "
             << source.message_count() << " messages, steps " << source.first_step() << ".."
             << source.last_step() << std::endl;
@@ -28,8 +29,9 @@ int Serve(const ViewCommandOptions& o, const StopToken& stop) {
 
 }  // namespace
 
-Command MakeViewCommand(CLI::App* parent, const Context& /*context*/) {
+Command MakeViewCommand(CLI::App* parent, const Context& context) {
   auto o = std::make_shared<ViewCommandOptions>();
+  o->log = &context.log;
   CLI::App* cmd = parent->add_subcommand(
       "view", "Play a recording (FILE.mcap) to a page at http://127.0.0.1:PORT/ and to Foxglove "
               "(open connection ws://127.0.0.1:PORT); a run in progress: run --view");

@@ -30,6 +30,9 @@ std::string StartHint(const RunNaming& naming, const std::string& vendor) {
   std::string hint = "start each with: drone_agent --dds " + vendor + " --id ID";
   if (naming.domain_base >= 0) hint += " --domain-base " + std::to_string(naming.domain_base);
   if (!naming.run_name.empty()) hint += " --run-name " + naming.run_name;
+  if (naming.discovery.range != DiscoveryRange::kLocalhost) {
+    hint += " --discovery " + DiscoveryText(naming.discovery);
+  }
   return hint + " and the scenario flags given here";
 }
 
@@ -43,11 +46,11 @@ int RunWorld(const WorldOptions& options, const StopToken& stop) {
   }
   const std::string vendor = CheckedVendor(options.dds.dds);
   CheckRecordPath(options.record);
-  world_options.log = &std::cerr;
 
   RunNaming naming = options.dds.naming;
   naming.domain_base = ResolveDomainBase(naming.domain_base);
   world_options.start_hint = StartHint(naming, vendor);
+  LogRunNaming(*options.dds.log, "world", vendor, naming);
   auto link = CreateWorldAgentLink(vendor, MakeRunConfig(naming, -1));
   // The world's view of the run: its state per step and the samples it
   // publishes and takes.
@@ -56,8 +59,8 @@ int RunWorld(const WorldOptions& options, const StopToken& stop) {
       DdsRecorderOptions("ground_world world", naming, vendor, vendor, options.dds.mode));
   TappedWorldLink tapped(link.get(), recorder.get());
   WorldNode world(scenario, recorder ? &tapped : link.get(), world_options);
-  const auto progress = MakeProgress("world");
-  world.AddObserver(progress.get());
+  const auto progress = MakeProgress("world", *options.dds.log);
+  if (progress) world.AddObserver(progress.get());
   if (recorder) world.AddObserver(recorder.get());
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::seconds(options.dds.timeout_s);
@@ -77,6 +80,7 @@ Command MakeWorldCommand(CLI::App* parent, const Context& context) {
       "world", "Run the world of a run as a DDS participant (agents: drone_agent)");
   AddScenarioFlags(cmd, &options->scenario, context.algorithms);
   options->algorithms = &context.algorithms;
+  options->dds.log = &context.log;
   AddDdsRunFlags(cmd, &options->dds, false);
   cmd->add_option("--checkpoint", options->checkpoint,
                   "write the run's state to FILE after every step");
