@@ -62,3 +62,10 @@ PY
 left="$(leftovers "$run" "$hosts")"
 if [ -n "$left" ]; then echo "FAIL: left behind: $left"; exit 1; fi
 echo "OK: nothing left behind"
+# A swarm drill records what its world saw, each start to its own file; each
+# reads back (a killed world's up to its last complete chunk: --recover).
+for rec in $(python3 -c 'import json,sys; print(" ".join(json.load(open(sys.argv[1]))["recordings"]))' "$out"); do
+  [ -s "$rec" ] || { echo "FAIL: recording $rec missing or empty"; exit 1; }
+  "$gw" replay "$rec" --recover > "$work/replay.txt" 2>&1 || { echo "FAIL: replay $rec"; cat "$work/replay.txt"; exit 1; }
+  echo "recording $rec: $(head -1 "$work/replay.txt")"
+done

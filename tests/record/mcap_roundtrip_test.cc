@@ -102,6 +102,26 @@ TEST(McapWriter, SortsMessagesWrittenOutOfOrder) {
   EXPECT_EQ(r.chunk_indexes().at(0).message_end_time, 30u);
 }
 
+// A slow run's chunks close by log time, so a kill loses at most a span.
+TEST(McapWriter, AChunkClosesOnceItSpansTheGivenLogTime) {
+  const auto chunks = [](std::uint64_t span) {
+    std::vector<std::uint8_t> file;
+    McapWriterOptions o;
+    o.chunk_span_ns = span;
+    {
+      McapWriter w(std::make_unique<MemorySink>(&file), o);
+      const auto c = w.AddChannel(0, "/x", "json");
+      const std::vector<std::uint8_t> d{1, 2, 3};
+      for (std::uint64_t t = 0; t < 35; ++t) w.Write(c, t, t, d);
+    }
+    const McapReader r = McapReader::Open(file);
+    EXPECT_EQ(r.statistics().message_count, 35u);
+    return r.chunk_indexes().size();
+  };
+  EXPECT_EQ(chunks(0), 1u);   // by size only: everything in one
+  EXPECT_EQ(chunks(10), 4u);  // 0..10, 11..21, 22..32, 33..34
+}
+
 TEST(McapWriter, EmptyFileIsValid) {
   std::vector<std::uint8_t> file;
   McapWriter(std::make_unique<MemorySink>(&file)).Close();

@@ -43,7 +43,13 @@ run_record::RecorderOptions DdsRecorderOptions(const std::string& program, const
 std::unique_ptr<run_record::RunRecorder> MakeRecorder(
     const Scenario& scenario, const std::string& path,
     std::vector<std::unique_ptr<run_record::RecordSink>> extra, run_record::RecorderOptions options) {
-  if (!path.empty()) extra.insert(extra.begin(), std::make_unique<run_record::McapRecordSink>(path));
+  mcap::McapWriterOptions file;
+  // A run over DDS goes at the agents' pace and its world may be killed (a
+  // drill's restart_world): a chunk at least every 10 steps loses at most those.
+  if (options.mode != "inprocess") file.chunk_span_ns = 10 * options.clock.tick_ns;
+  if (!path.empty()) {
+    extra.insert(extra.begin(), std::make_unique<run_record::McapRecordSink>(path, file));
+  }
   if (extra.empty()) return nullptr;
   return std::make_unique<run_record::RunRecorder>(scenario, std::move(extra), std::move(options));
 }

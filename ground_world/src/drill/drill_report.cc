@@ -77,7 +77,7 @@ nlohmann::json ResultToJson(const DrillResult& r) {
           {"kept", r.kept}, {"run", r.run},
           {"work_dir", r.work_dir}, {"completed", r.completed}, {"interrupted", r.interrupted},
           {"error", r.error},     {"cleaned_up", r.cleaned_up}, {"messages", messages},
-          {"faults", faults},
+          {"faults", faults},          {"recordings", r.recordings},
           // The probe workload explores nothing (null); the swarm workload fills it.
           {"exploration", Exploration(r)}};
 }
@@ -112,6 +112,9 @@ std::string ResultTable(const DrillResult& r) {
                        e["finished"].dump(), e["steps"].dump(), e["redundant_visits"].dump(),
                        e["baseline"]["finished"].dump(), e["baseline"]["steps"].dump(),
                        e["baseline"]["redundant_visits"].dump());
+  }
+  for (const auto& rec : r.recordings) {
+    out += "recording: " + rec + (r.kept ? " (ground_world replay / view FILE, or Foxglove)\n" : " (removed)\n");
   }
   out += fmt::format("cleaned up: {}\n", r.cleaned_up ? "yes" : "NO");
   return out;

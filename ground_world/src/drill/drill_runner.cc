@@ -254,7 +254,10 @@ class Runner final : public FaultActions {
         "--rate", std::to_string(rate), "--qos-dir", tool_.QosDir("world"), "--json",
         "--timeout", std::to_string(static_cast<int>(spec_.duration_s - Now()) + 1),
         // Every step's state, so that a restarted world resumes the run.
-        "--checkpoint", CheckpointPath(), "--resume"};
+        "--checkpoint", CheckpointPath(), "--resume",
+        // What the world saw, to replay or open in Foxglove (drills record by default).
+        "--record", options_.work_dir + "/world." + std::to_string(incarnation) + ".mcap"};
+    result_->recordings.push_back(argv.back());
     for (const auto& a : ScenarioArgs()) argv.push_back(a);
     world_out_ = options_.work_dir + "/world." + std::to_string(incarnation) + ".json";
     pids_["world"] = tool_.Start("world", argv, options_.work_dir + "/world.log", world_out_);

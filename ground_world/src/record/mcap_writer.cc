@@ -122,7 +122,10 @@ void McapWriter::AppendToChunk(const MessageView& m) {
   stats_.message_start_time = std::min(stats_.message_start_time, m.log_time);
   stats_.message_end_time = std::max(stats_.message_end_time, m.log_time);
   ++stats_.message_count;
-  if (chunk_.size() >= options_.chunk_size) CloseChunk();
+  if (chunk_.size() >= options_.chunk_size ||
+      (options_.chunk_span_ns > 0 && chunk_end_time_ - chunk_start_time_ >= options_.chunk_span_ns)) {
+    CloseChunk();
+  }
 }
 
 void McapWriter::CloseChunk() {

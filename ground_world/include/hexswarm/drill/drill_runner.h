@@ -82,6 +82,9 @@ struct DrillResult {
   // --json` on the same scenario and seed without faults (in process).
   std::string world_json;
   std::string baseline_json;
+  // Swarm workload: the world's MCAP recording of each start (a restarted
+  // world records anew), in the work folder.
+  std::vector<std::string> recordings;
 };
 
 // Never throws after the hosts are up: errors end up in result.error, and the

@@ -4,8 +4,8 @@
 // Schema and Channel copies, Statistics, Chunk and Metadata Indexes, Summary
 // Offsets and the Footer.
 //
-// A chunk closes when its uncompressed records reach `chunk_size` bytes (or
-// on CloseChunk()), and is then written and flushed together with its
+// A chunk closes when its uncompressed records reach `chunk_size` bytes, when
+// its messages span `chunk_span_ns` of log time (if set), or on CloseChunk(), and is then written and flushed together with its
 // message indexes: a recording whose process is killed keeps every complete
 // chunk (McapReader's recovery mode reads such a file). Schema and Channel
 // records go into the chunk that is open when they are added, before the
@@ -33,6 +33,9 @@ struct McapWriterOptions {
   Compression compression = Compression::kZstd;
   int compression_level = 0;           // zstd level; 0: zstd's default (3)
   std::uint64_t chunk_size = 1 << 20;  // uncompressed bytes at which a chunk closes
+  // Also closes a chunk once its messages span this much log time (0: no
+  // limit), so that a killed recording of a slow run loses at most that.
+  std::uint64_t chunk_span_ns = 0;
   std::string profile;                 // "" (no well-known profile)
   std::string library = "hexswarm";
 };
