@@ -23,3 +23,11 @@ target_compile_definitions(hexswarm_sweep_tests PRIVATE
 target_link_libraries(hexswarm_sweep_tests PRIVATE hexswarm::app GTest::gtest_main hexswarm::warnings)
 add_dependencies(hexswarm_sweep_tests ground_world)
 gtest_discover_tests(hexswarm_sweep_tests PROPERTIES LABELS integration)
+
+# The trajectory hashes of a matrix of small runs of every algorithm, pinned
+# (trajectory_hashes.inc holds them): fast, so it runs with the unit tests.
+add_executable(hexswarm_trajectory_hash_tests trajectory_hashes_test.cc)
+target_include_directories(hexswarm_trajectory_hash_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(hexswarm_trajectory_hash_tests PRIVATE
+  hexswarm::sim hexswarm::scenario GTest::gtest_main hexswarm::warnings)
+gtest_discover_tests(hexswarm_trajectory_hash_tests PROPERTIES LABELS "unit;integration")
