@@ -74,7 +74,10 @@ bool DroneAgent::KnownAndFresh(DroneId sender, std::uint32_t sequence,
 
 void DroneAgent::Learn(CellIndex c, CellState s, bool own) {
   if (!map_.Merge(c, s)) return;
-  log_.push_back({step_, c, s, own});
+  if (log_steps_.empty() || log_steps_.back().step != step_) {
+    log_steps_.push_back({step_, static_cast<std::uint32_t>(log_.size())});
+  }
+  log_.emplace_back(c, s, own);
   if (s != CellState::kObstacle) return;
   // An unexplored cell whose every move-neighbour is an obstacle cannot be
   // reached; since the free cells are one connected region, it must be an
@@ -190,17 +193,18 @@ bool DroneAgent::ExploreStep(Decision* out) {
 std::optional<MapDelta> DroneAgent::ComposeDelta() {
   MapDelta delta;
   for (std::size_t i = sent_upto_; i < log_.size(); ++i) {
-    if (log_[i].own || params_.relay) {
-      delta.cells.push_back({log_[i].cell, log_[i].state});
+    if (log_[i].own() || params_.relay) {
+      delta.cells.push_back({log_[i].cell(), log_[i].state()});
     }
   }
   if (resync_asked_ >= 0) {
     // What a recovering neighbour missed: every change since it went down.
-    auto first = std::lower_bound(
-        log_.begin(), log_.end(), resync_asked_,
-        [](const LogEntry& e, Step s) { return e.step < s; });
-    for (auto it = first; it != log_.end(); ++it) {
-      delta.cells.push_back({it->cell, it->state});
+    const auto first = std::lower_bound(
+        log_steps_.begin(), log_steps_.end(), resync_asked_,
+        [](const LogStep& e, Step s) { return e.step < s; });
+    const std::size_t from = first == log_steps_.end() ? log_.size() : first->first;
+    for (std::size_t i = from; i < log_.size(); ++i) {
+      delta.cells.push_back({log_[i].cell(), log_[i].state()});
     }
     std::sort(delta.cells.begin(), delta.cells.end(),
               [](const CellUpdate& a, const CellUpdate& b) {

@@ -12,9 +12,7 @@ RnnCoordinator::RnnCoordinator(const Grid& grid, const AgentParams& params,
       num_drones_(num_drones),
       approaching_(static_cast<std::size_t>(grid.num_subareas())),
       reported_open_(static_cast<std::size_t>(grid.num_subareas())),
-      penalty_(static_cast<std::size_t>(grid.num_subareas())),
-      claim_bid_(static_cast<std::size_t>(grid.num_cells()), kNoBid),
-      claim_owner_(static_cast<std::size_t>(grid.num_cells()), -1) {}
+      penalty_(static_cast<std::size_t>(grid.num_subareas())) {}
 
 void RnnCoordinator::SetTarget(SubareaId s, Step step) {
   if (s != target_) {
@@ -59,30 +57,33 @@ void RnnCoordinator::ComputePenalties(const CoordinationInput& in) {
 }
 
 void RnnCoordinator::CollectClaims(const CoordinationInput& in) {
-  for (CellIndex c : claimed_cells_) claim_bid_[c] = kNoBid;
-  claimed_cells_.clear();
+  claims_.clear();
   const int n = grid_->num_cells();
-  for (DroneId d = 0; d < num_drones_; ++d) {  // ascending: ties to lower ids
+  for (DroneId d = 0; d < num_drones_; ++d) {
     if (d == in.self) continue;
     const Intent* it = in.intents->Get(d);
     if (it == nullptr || it->target_cell < 0 || it->target_cell >= n ||
         it->position < 0 || it->position >= n) {
       continue;
     }
-    const CellIndex c = it->target_cell;
-    const double bid = grid_->Euclidean(it->position, c);
-    if (claim_bid_[c] == kNoBid) claimed_cells_.push_back(c);
-    if (bid < claim_bid_[c]) {
-      claim_bid_[c] = bid;
-      claim_owner_[c] = d;
-    }
+    claims_.push_back({it->target_cell, grid_->Euclidean(it->position, it->target_cell), d});
   }
+  // Per cell the lowest bid, ties to the lower id (the drones come in
+  // ascending order, so a stable sort keeps the lower id first).
+  std::stable_sort(claims_.begin(), claims_.end(), [](const Claim& a, const Claim& b) {
+    return a.cell < b.cell || (a.cell == b.cell && a.bid < b.bid);
+  });
+  claims_.erase(std::unique(claims_.begin(), claims_.end(),
+                            [](const Claim& a, const Claim& b) { return a.cell == b.cell; }),
+                claims_.end());
 }
 
 bool RnnCoordinator::OutBid(const CoordinationInput& in, CellIndex c) const {
-  if (claim_bid_[c] == kNoBid) return false;
+  const auto it = std::lower_bound(claims_.begin(), claims_.end(), c,
+                                   [](const Claim& a, CellIndex cell) { return a.cell < cell; });
+  if (it == claims_.end() || it->cell != c) return false;
   const double mine = grid_->Euclidean(in.position, c);
-  return claim_bid_[c] < mine || (claim_bid_[c] == mine && claim_owner_[c] < in.self);
+  return it->bid < mine || (it->bid == mine && it->owner < in.self);
 }
 
 Decision RnnCoordinator::Decide(const CoordinationInput& in) {

@@ -92,11 +92,24 @@ class DroneAgent {
   SubareaId target_subarea() const { return coordinator_->target(); }
 
  private:
-  struct LogEntry {
+  // What the map learned, in order, 4 bytes an entry: the cell, whether the
+  // drone sensed it itself, and the state. The steps are kept apart, one
+  // entry per step that learned something (log_steps_).
+  class LogEntry {
+   public:
+    LogEntry(CellIndex cell, CellState state, bool own)
+        : bits_(static_cast<std::uint32_t>(cell) << 3 | (own ? 4u : 0u) |
+                static_cast<std::uint32_t>(state)) {}
+    CellIndex cell() const { return static_cast<CellIndex>(bits_ >> 3); }
+    CellState state() const { return static_cast<CellState>(bits_ & 3u); }
+    bool own() const { return (bits_ & 4u) != 0; }
+
+   private:
+    std::uint32_t bits_;
+  };
+  struct LogStep {
     Step step;
-    CellIndex cell;
-    CellState state;
-    bool own;
+    std::uint32_t first;  // index of its first entry in log_
   };
 
   bool Valid(const MapDelta& d);
@@ -135,6 +148,7 @@ class DroneAgent {
   bool resync_pending_ = false;  // back from an outage, not yet asked
   Step resync_asked_ = -1;  // earliest step a neighbour asked us to resend
   std::vector<LogEntry> log_;
+  std::vector<LogStep> log_steps_;
   std::size_t sent_upto_ = 0;
   std::uint32_t delta_seq_ = 0;
   std::uint32_t intent_seq_ = 0;

@@ -63,10 +63,14 @@ class RnnCoordinator final : public Coordinator {
   std::vector<int> approaching_;  // S per subarea
   std::vector<int> reported_open_;
   std::vector<double> penalty_;
-  static constexpr double kNoBid = 1e300;
-  std::vector<double> claim_bid_;  // per cell
-  std::vector<DroneId> claim_owner_;
-  std::vector<CellIndex> claimed_cells_;
+  // The end game's claims, sorted by cell: per claimed cell the best bid and
+  // its owner (a few entries per drone, not one per cell of the map).
+  struct Claim {
+    CellIndex cell;
+    double bid;
+    DroneId owner;
+  };
+  std::vector<Claim> claims_;
   struct Bound {
     double lb;
     double lb_plus_penalty;
