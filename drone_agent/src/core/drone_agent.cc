@@ -244,7 +244,8 @@ Intent DroneAgent::ComposeIntent(const Decision& d) const {
   return intent;
 }
 
-StepOutput DroneAgent::Act(const Observation& obs, const Inbox& inbox) {
+StepOutput DroneAgent::Act(const Observation& obs, const Inbox& inbox,
+                           const SharedIntents* shared) {
   step_ = obs.step;
   position_ = obs.position;
   if (rejoin_) {
@@ -259,6 +260,17 @@ StepOutput DroneAgent::Act(const Observation& obs, const Inbox& inbox) {
   // it explores is not heard.
   const bool listening =
       !params_.silent_while_exploring || state_ != DroneState::kExploring;
+  if (shared == nullptr) {
+    shares_intents_ = false;
+  } else if (shares_intents_ && !(obs.link_up && listening)) {
+    // This step's intents are lost to us: from here on our own table,
+    // starting from what we heard up to now.
+    intents_ = *shared->before;
+    for (DroneId d = 0; d < num_drones_; ++d) {
+      if (const Intent* i = intents_.Get(d)) last_intent_seq_[d] = i->sequence;
+    }
+    shares_intents_ = false;
+  }
   if (!obs.link_up) {
     if (link_up_) down_since_ = step_;  // what arrives now is lost
     link_up_ = false;
@@ -275,7 +287,8 @@ StepOutput DroneAgent::Act(const Observation& obs, const Inbox& inbox) {
     state_ = DroneState::kExploring;
   } else {
     path_.clear();
-    const CoordinationInput in{&map_, &intents_, planner_, id_, position_, step_};
+    const IntentTable* intents = shares_intents_ ? shared->now : &intents_;
+    const CoordinationInput in{&map_, intents, planner_, id_, position_, step_};
     decision = coordinator_->Decide(in);
     state_ = decision.next == position_ ? DroneState::kIdle : DroneState::kMoving;
   }

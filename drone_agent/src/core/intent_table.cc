@@ -3,11 +3,16 @@
 namespace hexswarm {
 
 IntentTable::IntentTable(int num_drones, int num_subareas)
-    : intents_(static_cast<std::size_t>(num_drones)),
-      known_(static_cast<std::size_t>(num_drones), 0),
-      reported_open_(static_cast<std::size_t>(num_subareas), -1) {}
+    : num_drones_(num_drones), num_subareas_(num_subareas) {}
+
+void IntentTable::Allocate() {
+  intents_.resize(static_cast<std::size_t>(num_drones_));
+  known_.assign(static_cast<std::size_t>(num_drones_), 0);
+  reported_open_.assign(static_cast<std::size_t>(num_subareas_), -1);
+}
 
 void IntentTable::Update(const Intent& intent) {
+  if (known_.empty()) Allocate();
   const auto report = [this](SubareaId s, int open) {
     if (s < 0 || s >= static_cast<int>(reported_open_.size()) || open < 0) return;
     int& r = reported_open_[s];

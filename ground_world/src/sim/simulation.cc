@@ -6,7 +6,9 @@ Simulation::Simulation(const Scenario& scenario)
     : scenario_(scenario),
       grid_(scenario.grid),
       zones_(grid_, scenario.agent.radius),
-      planner_(grid_) {
+      planner_(grid_),
+      board_(scenario.drones, grid_.num_subareas()),
+      board_before_(board_) {
   world_ = std::make_unique<World>(grid_, scenario.obstacles, scenario.seed);
   Init(world_->PlaceDrones(scenario.drones, scenario.seed));
 }
@@ -16,7 +18,9 @@ Simulation::Simulation(const Scenario& scenario, std::vector<char> obstacles,
     : scenario_(scenario),
       grid_(scenario.grid),
       zones_(grid_, scenario.agent.radius),
-      planner_(grid_) {
+      planner_(grid_),
+      board_(static_cast<int>(starts.size()), grid_.num_subareas()),
+      board_before_(board_) {
   world_ = std::make_unique<World>(grid_, std::move(obstacles));
   scenario_.drones = static_cast<int>(starts.size());
   Init(std::move(starts));
@@ -39,7 +43,6 @@ void Simulation::Init(std::vector<CellIndex> starts) {
   }
   moves_.resize(static_cast<std::size_t>(n));
   deltas_in_.resize(static_cast<std::size_t>(n));
-  intents_in_.resize(static_cast<std::size_t>(n));
 }
 
 bool Simulation::StepOnce() {
@@ -57,13 +60,17 @@ bool Simulation::StepOnce() {
     for (DroneId d = 0; d < n && run_->step() == 0; ++d) tick_.sent[d] = SentCount{d, 0, 0, 0, 0, 0};
     tap_->OnTick(tick_);
   }
+  const SharedIntents shared{&board_, &board_before_};
   for (DroneId d = 0; d < n; ++d) {
     InProcessTransport* ep = endpoints_[d];
     ep->TakeShared(&deltas_in_[d]);
-    ep->TakeShared(&intents_in_[d]);
     inbox_.clear();
     for (const auto& m : deltas_in_[d]) inbox_.deltas.push_back(m.get());
-    for (const auto& i : intents_in_[d]) inbox_.intents.push_back(i.get());
+    if (!agents_[d].shares_intents()) {
+      for (const Intent& i : intents_last_) {
+        if (i.sender != d) inbox_.intents.push_back(&i);
+      }
+    }
     const std::int32_t zone = zones_.ZoneOf(run_->position(d));
     if (zone != zone_[d]) {
       ep->SetNeighbourhood(zones_.NeighbourhoodOf(run_->position(d)));
@@ -71,7 +78,7 @@ bool Simulation::StepOnce() {
     }
     const Observation observation = run_->Observe(d, up[d] != 0);
     if (tap_ != nullptr) tap_->OnObservation(observation);
-    StepOutput out = agents_[d].Act(observation, inbox_);
+    StepOutput out = agents_[d].Act(observation, inbox_, &shared);
     if (out.delta) {
       ++traffic_.short_range_messages;
       traffic_.short_range_bytes += WireSize(*out.delta);
@@ -81,7 +88,7 @@ bool Simulation::StepOnce() {
     if (out.intent) {
       ++traffic_.long_range_messages;
       traffic_.long_range_bytes += WireSize(*out.intent);
-      ep->PublishIntent(*out.intent);
+      intents_sent_.push_back(*out.intent);
       if (tap_ != nullptr) tap_->OnIntent(*out.intent);
     }
     moves_[d] = out.move;
@@ -89,6 +96,10 @@ bool Simulation::StepOnce() {
   }
   run_->ApplyMoves(moves_);
   bus_.Deliver();
+  board_before_ = board_;
+  for (const Intent& i : intents_sent_) board_.Update(i);
+  intents_last_.swap(intents_sent_);
+  intents_sent_.clear();
   for (RunObserver* o : observers_) o->OnStep(*run_, up);
   return !run_->Finished() && run_->step() < max_steps_;
 }

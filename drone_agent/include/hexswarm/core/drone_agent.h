@@ -55,6 +55,18 @@ struct Inbox {
   }
 };
 
+// The swarm's intents as one table shared by drones stepped together (the
+// in-process simulator's): `now` holds every intent sent up to the previous
+// step, `before` those sent up to the step before it. A drone that has heard
+// every intent so far reads `now` as its own table (it is what its own would
+// hold); once it misses a step's intents (link down, or silent while
+// exploring) it copies `before` and keeps its own table from then on, fed
+// through its inbox (DroneAgent::shares_intents()).
+struct SharedIntents {
+  const IntentTable* now = nullptr;
+  const IntentTable* before = nullptr;
+};
+
 struct StepOutput {
   Move move;
   std::optional<MapDelta> delta;
@@ -74,7 +86,14 @@ class DroneAgent {
   // One step: `inbox` holds what the transport delivered since the last step
   // (the messages of the previous step), in any order. Every message is
   // checked and refused ones are counted in drops(); our own are ignored.
-  StepOutput Act(const Observation& obs, const Inbox& inbox);
+  StepOutput Act(const Observation& obs, const Inbox& inbox) {
+    return Act(obs, inbox, nullptr);
+  }
+  // The same, reading the swarm's shared intents while this drone has heard
+  // them all (its inbox then holds no intents); nullptr: its own table.
+  StepOutput Act(const Observation& obs, const Inbox& inbox, const SharedIntents* shared);
+  // True while the drone reads the shared intents (its inbox need not carry any).
+  bool shares_intents() const { return shares_intents_; }
 
   // A restarted drone (its process killed and started again) knows nothing
   // of the map. From its next step on it numbers its messages after that step
@@ -131,7 +150,8 @@ class DroneAgent {
   DroneMap map_;
   std::unique_ptr<PathPlanner> own_planner_;
   PathPlanner* planner_;
-  IntentTable intents_;
+  IntentTable intents_;  // its own, once it no longer shares the swarm's
+  bool shares_intents_ = true;
   std::unique_ptr<Coordinator> coordinator_;
 
   Step step_ = 0;

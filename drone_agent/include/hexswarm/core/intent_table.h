@@ -14,6 +14,9 @@
 
 namespace hexswarm {
 
+//
+// A table takes no memory until its first Update (a drone that reads a
+// table shared by the whole swarm never fills its own).
 class IntentTable {
  public:
   IntentTable(int num_drones, int num_subareas);
@@ -22,13 +25,19 @@ class IntentTable {
   void Update(const Intent& intent);
   // nullptr if nothing was heard from that drone.
   const Intent* Get(DroneId d) const {
-    return known_[d] ? &intents_[d] : nullptr;
+    return !known_.empty() && known_[d] ? &intents_[d] : nullptr;
   }
-  int num_drones() const { return static_cast<int>(intents_.size()); }
+  int num_drones() const { return num_drones_; }
   // The fewest open cells reported for a subarea; -1 if none was reported.
-  int ReportedOpen(SubareaId s) const { return reported_open_[s]; }
+  int ReportedOpen(SubareaId s) const {
+    return reported_open_.empty() ? -1 : reported_open_[s];
+  }
 
  private:
+  void Allocate();
+
+  int num_drones_;
+  int num_subareas_;
   std::vector<Intent> intents_;
   std::vector<char> known_;
   std::vector<int> reported_open_;

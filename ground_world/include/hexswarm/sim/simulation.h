@@ -64,7 +64,13 @@ class Simulation {
   std::vector<std::int32_t> zone_;  // each endpoint's current zone
   // Per drone: what the bus delivered (kept so their capacity is reused).
   std::vector<std::vector<std::shared_ptr<const MapDelta>>> deltas_in_;
-  std::vector<std::vector<std::shared_ptr<const Intent>>> intents_in_;
+  // The intents: sent in this step, in the last one (what the drones that
+  // keep their own table hear), and the swarm's shared table (SharedIntents)
+  // now and one step before; they do not go through the bus.
+  std::vector<Intent> intents_sent_;
+  std::vector<Intent> intents_last_;
+  IntentTable board_;
+  IntentTable board_before_;
   Inbox inbox_;
   std::vector<Move> moves_;
   TrafficStats traffic_;
