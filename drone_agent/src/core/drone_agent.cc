@@ -74,10 +74,12 @@ bool DroneAgent::KnownAndFresh(DroneId sender, std::uint32_t sequence,
 
 void DroneAgent::Learn(CellIndex c, CellState s, bool own) {
   if (!map_.Merge(c, s)) return;
-  if (log_steps_.empty() || log_steps_.back().step != step_) {
-    log_steps_.push_back({step_, static_cast<std::uint32_t>(log_.size())});
+  if (params_.map_sharing) {  // the log only feeds the map deltas
+    if (log_steps_.empty() || log_steps_.back().step != step_) {
+      log_steps_.push_back({step_, static_cast<std::uint32_t>(log_.size())});
+    }
+    log_.emplace_back(c, s, own);
   }
-  log_.emplace_back(c, s, own);
   if (s != CellState::kObstacle) return;
   // An unexplored cell whose every move-neighbour is an obstacle cannot be
   // reached; since the free cells are one connected region, it must be an
@@ -219,6 +221,11 @@ std::optional<MapDelta> DroneAgent::ComposeDelta() {
     resync_asked_ = -1;
   }
   sent_upto_ = log_.size();
+  if (!keep_history_) {
+    log_.clear();
+    log_steps_.clear();
+    sent_upto_ = 0;
+  }
   if (delta.cells.empty() && !resync_pending_) return std::nullopt;
   delta.sender = id_;
   delta.sequence = delta_seq_++;

@@ -1,6 +1,7 @@
 #include "hexswarm/transport/in_process_transport.h"
 
 #include <algorithm>
+#include <limits>
 #include <utility>
 
 namespace hexswarm {
@@ -52,14 +53,24 @@ InProcessTransport* InProcessBus::CreateEndpoint() {
 }
 
 void InProcessBus::Deliver() {
+  if (!deltas_.empty()) {
+    // Each delta to the endpoints listening to its zone: found in an index
+    // of the listeners instead of asking every endpoint.
+    listeners_.clear();
+    for (const auto& ep : endpoints_) {
+      const auto& zones = ep->hood_.listen_zones;
+      for (std::size_t i = 0; i < zones.size(); ++i) {
+        if (i == 0 || zones[i] != zones[i - 1]) listeners_.emplace_back(zones[i], ep->endpoint_);
+      }
+    }
+    std::sort(listeners_.begin(), listeners_.end());
+  }
   for (auto& p : deltas_) {
     auto shared = std::make_shared<const MapDelta>(std::move(p.delta));
-    for (auto& ep : endpoints_) {
-      if (ep->endpoint_ == p.from) continue;
-      const auto& zones = ep->hood_.listen_zones;
-      if (std::binary_search(zones.begin(), zones.end(), p.zone)) {
-        ep->deltas_in_.push_back(shared);
-      }
+    auto it = std::lower_bound(listeners_.begin(), listeners_.end(),
+                               std::make_pair(p.zone, std::numeric_limits<int>::min()));
+    for (; it != listeners_.end() && it->first == p.zone; ++it) {
+      if (it->second != p.from) endpoints_[static_cast<std::size_t>(it->second)]->deltas_in_.push_back(shared);
     }
   }
   shared_intents_.clear();

@@ -37,6 +37,7 @@ void Simulation::Init(std::vector<CellIndex> starts) {
   agents_.reserve(static_cast<std::size_t>(n));
   for (DroneId d = 0; d < n; ++d) {
     agents_.emplace_back(grid_, scenario_.agent, d, n, scenario_.seed, &planner_);
+    if (scenario_.mtbf <= 0) agents_.back().KeepNoHistory();  // no link ever fails
     endpoints_.push_back(bus_.CreateEndpoint());
     endpoints_.back()->SetNeighbourhood(zones_.NeighbourhoodOf(run_->position(d)));
     zone_.push_back(zones_.ZoneOf(run_->position(d)));

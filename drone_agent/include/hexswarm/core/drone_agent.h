@@ -102,6 +102,11 @@ class DroneAgent {
   // to resend all they learned (resync_since = 0), as after a link failure.
   void Rejoin() { rejoin_ = true; }
 
+  // No peer will ever ask this drone to resend what it learned (no link
+  // fails in this run): it keeps only the changes it has not sent yet
+  // instead of its whole history.
+  void KeepNoHistory() { keep_history_ = false; }
+
   DroneId id() const { return id_; }
   const DroneMap& map() const { return map_; }
   DroneState state() const { return state_; }
@@ -169,6 +174,7 @@ class DroneAgent {
   Step resync_asked_ = -1;  // earliest step a neighbour asked us to resend
   std::vector<LogEntry> log_;
   std::vector<LogStep> log_steps_;
+  bool keep_history_ = true;
   std::size_t sent_upto_ = 0;
   std::uint32_t delta_seq_ = 0;
   std::uint32_t intent_seq_ = 0;

@@ -63,6 +63,8 @@ class InProcessBus {
   std::vector<Pending> deltas_;
   std::vector<std::pair<int, Intent>> intents_;
   std::vector<std::shared_ptr<const Intent>> shared_intents_;
+  // Who listens to which zone, (zone, endpoint) sorted, made at each Deliver.
+  std::vector<std::pair<std::int32_t, int>> listeners_;
 };
 
 }  // namespace hexswarm
