@@ -1,6 +1,7 @@
 #include "hexswarm/core/rnn_coordinator.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace hexswarm {
@@ -105,22 +106,47 @@ Decision RnnCoordinator::Decide(const CoordinationInput& in) {
   // least max(g, lb_j) + lb_j + penalty_j. Subareas with nothing open are
   // left out.
   const Eigen::Vector2d here = grid_->Centre(in.position);
-  bounds_.clear();
+  const double inf = std::numeric_limits<double>::infinity();
+  near_.clear();
+  far_.clear();
+  bool own_open = false;
+  double own_lb = 0, own_lb_plus_penalty = 0;
   for (SubareaId j = 0; j < grid_->num_subareas(); ++j) {
     if (map.OpenCells(j) == 0) continue;
     const double lb = std::max(
         0.0, (grid_->SubareaCentre(j) - here).norm() - grid_->SubareaRadius(j));
-    bounds_.push_back({lb, lb + penalty_[j], j});
-  }
-  const auto cheapest_possible = [&](int g, bool own_only) {
-    double m = std::numeric_limits<double>::infinity();
-    for (const auto& b : bounds_) {
-      if (own_only && b.subarea != target_) continue;
-      m = std::min(m, std::max<double>(g, b.lb) + b.lb_plus_penalty);
+    const double lb_plus_penalty = lb + penalty_[j];
+    if (j == target_) {
+      own_open = true;
+      own_lb = lb;
+      own_lb_plus_penalty = lb_plus_penalty;
     }
+    const auto k = static_cast<std::size_t>(std::ceil(lb));
+    if (k >= near_.size()) {
+      near_.resize(k + 1, inf);
+      far_.resize(k + 1, inf);
+    }
+    near_[k] = std::min(near_[k], lb_plus_penalty);
+    far_[k] = std::min(far_[k], lb + lb_plus_penalty);
+  }
+  for (std::size_t k = 1; k < near_.size(); ++k) near_[k] = std::min(near_[k], near_[k - 1]);
+  for (std::size_t k = far_.size(); k-- > 1;) far_[k - 1] = std::min(far_[k - 1], far_[k]);
+  // min over the subareas of max(g, lb_j) + (lb_j + penalty_j): those with
+  // lb_j <= g (ceil(lb_j) <= g, g being whole) give g + their least
+  // lb_j + penalty_j (rounding is monotonic, so the least sum is the sum with
+  // the least term), those with lb_j > g (ceil(lb_j) >= g + 1) their own.
+  const auto cheapest_possible = [&](int g, bool own_only) {
+    if (own_only) {
+      return own_open ? std::max<double>(g, own_lb) + own_lb_plus_penalty : inf;
+    }
+    double m = inf;
+    if (near_.empty()) return m;
+    const auto k = static_cast<std::size_t>(g);
+    const double near = near_[std::min(k, near_.size() - 1)];
+    if (near < inf) m = g + near;
+    if (k + 1 < far_.size()) m = std::min(m, far_[k + 1]);
     return m;
   };
-  const double inf = std::numeric_limits<double>::infinity();
   double best = inf;
   CellIndex best_cell = kNoCell;
   double best_own = inf;  // best cell of the current target (for the delay)

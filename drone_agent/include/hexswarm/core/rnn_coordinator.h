@@ -71,12 +71,14 @@ class RnnCoordinator final : public Coordinator {
     DroneId owner;
   };
   std::vector<Claim> claims_;
-  struct Bound {
-    double lb;
-    double lb_plus_penalty;
-    SubareaId subarea;
-  };
-  std::vector<Bound> bounds_;
+  // The early exit's lower bounds by BFS level: a subarea j whose
+  // straight-line bound lb_j is at most the level g costs at least
+  // g + (lb_j + penalty_j), one farther at least lb_j + (lb_j + penalty_j);
+  // per k = ceil(lb_j), the least of the first (near_) and of the second
+  // (far_), then prefix minima of near_ and suffix minima of far_, so that
+  // a level's bound is two look-ups instead of a pass over the subareas.
+  std::vector<double> near_;
+  std::vector<double> far_;
 };
 
 }  // namespace hexswarm
