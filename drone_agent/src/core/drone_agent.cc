@@ -74,7 +74,12 @@ bool DroneAgent::KnownAndFresh(DroneId sender, std::uint32_t sequence,
 
 void DroneAgent::Learn(CellIndex c, CellState s, bool own) {
   if (!map_.Merge(c, s)) return;
-  log_.push_back({step_, c, s, own});
+  if (params_.map_sharing) {  // the log only feeds the map deltas
+    if (log_steps_.empty() || log_steps_.back().step != step_) {
+      log_steps_.push_back({step_, static_cast<std::uint32_t>(log_.size())});
+    }
+    log_.emplace_back(c, s, own);
+  }
   if (s != CellState::kObstacle) return;
   // An unexplored cell whose every move-neighbour is an obstacle cannot be
   // reached; since the free cells are one connected region, it must be an
@@ -190,17 +195,18 @@ bool DroneAgent::ExploreStep(Decision* out) {
 std::optional<MapDelta> DroneAgent::ComposeDelta() {
   MapDelta delta;
   for (std::size_t i = sent_upto_; i < log_.size(); ++i) {
-    if (log_[i].own || params_.relay) {
-      delta.cells.push_back({log_[i].cell, log_[i].state});
+    if (log_[i].own() || params_.relay) {
+      delta.cells.push_back({log_[i].cell(), log_[i].state()});
     }
   }
   if (resync_asked_ >= 0) {
     // What a recovering neighbour missed: every change since it went down.
-    auto first = std::lower_bound(
-        log_.begin(), log_.end(), resync_asked_,
-        [](const LogEntry& e, Step s) { return e.step < s; });
-    for (auto it = first; it != log_.end(); ++it) {
-      delta.cells.push_back({it->cell, it->state});
+    const auto first = std::lower_bound(
+        log_steps_.begin(), log_steps_.end(), resync_asked_,
+        [](const LogStep& e, Step s) { return e.step < s; });
+    const std::size_t from = first == log_steps_.end() ? log_.size() : first->first;
+    for (std::size_t i = from; i < log_.size(); ++i) {
+      delta.cells.push_back({log_[i].cell(), log_[i].state()});
     }
     std::sort(delta.cells.begin(), delta.cells.end(),
               [](const CellUpdate& a, const CellUpdate& b) {
@@ -215,6 +221,11 @@ std::optional<MapDelta> DroneAgent::ComposeDelta() {
     resync_asked_ = -1;
   }
   sent_upto_ = log_.size();
+  if (!keep_history_) {
+    log_.clear();
+    log_steps_.clear();
+    sent_upto_ = 0;
+  }
   if (delta.cells.empty() && !resync_pending_) return std::nullopt;
   delta.sender = id_;
   delta.sequence = delta_seq_++;
@@ -240,7 +251,8 @@ Intent DroneAgent::ComposeIntent(const Decision& d) const {
   return intent;
 }
 
-StepOutput DroneAgent::Act(const Observation& obs, const Inbox& inbox) {
+StepOutput DroneAgent::Act(const Observation& obs, const Inbox& inbox,
+                           const SharedIntents* shared) {
   step_ = obs.step;
   position_ = obs.position;
   if (rejoin_) {
@@ -255,6 +267,17 @@ StepOutput DroneAgent::Act(const Observation& obs, const Inbox& inbox) {
   // it explores is not heard.
   const bool listening =
       !params_.silent_while_exploring || state_ != DroneState::kExploring;
+  if (shared == nullptr) {
+    shares_intents_ = false;
+  } else if (shares_intents_ && !(obs.link_up && listening)) {
+    // This step's intents are lost to us: from here on our own table,
+    // starting from what we heard up to now.
+    intents_ = *shared->before;
+    for (DroneId d = 0; d < num_drones_; ++d) {
+      if (const Intent* i = intents_.Get(d)) last_intent_seq_[d] = i->sequence;
+    }
+    shares_intents_ = false;
+  }
   if (!obs.link_up) {
     if (link_up_) down_since_ = step_;  // what arrives now is lost
     link_up_ = false;
@@ -271,7 +294,8 @@ StepOutput DroneAgent::Act(const Observation& obs, const Inbox& inbox) {
     state_ = DroneState::kExploring;
   } else {
     path_.clear();
-    const CoordinationInput in{&map_, &intents_, planner_, id_, position_, step_};
+    const IntentTable* intents = shares_intents_ ? shared->now : &intents_;
+    const CoordinationInput in{&map_, intents, planner_, id_, position_, step_};
     decision = coordinator_->Decide(in);
     state_ = decision.next == position_ ? DroneState::kIdle : DroneState::kMoving;
   }

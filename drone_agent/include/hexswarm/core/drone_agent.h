@@ -55,6 +55,18 @@ struct Inbox {
   }
 };
 
+// The swarm's intents as one table shared by drones stepped together (the
+// in-process simulator's): `now` holds every intent sent up to the previous
+// step, `before` those sent up to the step before it. A drone that has heard
+// every intent so far reads `now` as its own table (it is what its own would
+// hold); once it misses a step's intents (link down, or silent while
+// exploring) it copies `before` and keeps its own table from then on, fed
+// through its inbox (DroneAgent::shares_intents()).
+struct SharedIntents {
+  const IntentTable* now = nullptr;
+  const IntentTable* before = nullptr;
+};
+
 struct StepOutput {
   Move move;
   std::optional<MapDelta> delta;
@@ -74,7 +86,14 @@ class DroneAgent {
   // One step: `inbox` holds what the transport delivered since the last step
   // (the messages of the previous step), in any order. Every message is
   // checked and refused ones are counted in drops(); our own are ignored.
-  StepOutput Act(const Observation& obs, const Inbox& inbox);
+  StepOutput Act(const Observation& obs, const Inbox& inbox) {
+    return Act(obs, inbox, nullptr);
+  }
+  // The same, reading the swarm's shared intents while this drone has heard
+  // them all (its inbox then holds no intents); nullptr: its own table.
+  StepOutput Act(const Observation& obs, const Inbox& inbox, const SharedIntents* shared);
+  // True while the drone reads the shared intents (its inbox need not carry any).
+  bool shares_intents() const { return shares_intents_; }
 
   // A restarted drone (its process killed and started again) knows nothing
   // of the map. From its next step on it numbers its messages after that step
@@ -82,6 +101,11 @@ class DroneAgent {
   // drop them as stale) and its first map delta asks the neighbours in range
   // to resend all they learned (resync_since = 0), as after a link failure.
   void Rejoin() { rejoin_ = true; }
+
+  // No peer will ever ask this drone to resend what it learned (no link
+  // fails in this run): it keeps only the changes it has not sent yet
+  // instead of its whole history.
+  void KeepNoHistory() { keep_history_ = false; }
 
   DroneId id() const { return id_; }
   const DroneMap& map() const { return map_; }
@@ -92,11 +116,24 @@ class DroneAgent {
   SubareaId target_subarea() const { return coordinator_->target(); }
 
  private:
-  struct LogEntry {
+  // What the map learned, in order, 4 bytes an entry: the cell, whether the
+  // drone sensed it itself, and the state. The steps are kept apart, one
+  // entry per step that learned something (log_steps_).
+  class LogEntry {
+   public:
+    LogEntry(CellIndex cell, CellState state, bool own)
+        : bits_(static_cast<std::uint32_t>(cell) << 3 | (own ? 4u : 0u) |
+                static_cast<std::uint32_t>(state)) {}
+    CellIndex cell() const { return static_cast<CellIndex>(bits_ >> 3); }
+    CellState state() const { return static_cast<CellState>(bits_ & 3u); }
+    bool own() const { return (bits_ & 4u) != 0; }
+
+   private:
+    std::uint32_t bits_;
+  };
+  struct LogStep {
     Step step;
-    CellIndex cell;
-    CellState state;
-    bool own;
+    std::uint32_t first;  // index of its first entry in log_
   };
 
   bool Valid(const MapDelta& d);
@@ -118,7 +155,8 @@ class DroneAgent {
   DroneMap map_;
   std::unique_ptr<PathPlanner> own_planner_;
   PathPlanner* planner_;
-  IntentTable intents_;
+  IntentTable intents_;  // its own, once it no longer shares the swarm's
+  bool shares_intents_ = true;
   std::unique_ptr<Coordinator> coordinator_;
 
   Step step_ = 0;
@@ -135,6 +173,8 @@ class DroneAgent {
   bool resync_pending_ = false;  // back from an outage, not yet asked
   Step resync_asked_ = -1;  // earliest step a neighbour asked us to resend
   std::vector<LogEntry> log_;
+  std::vector<LogStep> log_steps_;
+  bool keep_history_ = true;
   std::size_t sent_upto_ = 0;
   std::uint32_t delta_seq_ = 0;
   std::uint32_t intent_seq_ = 0;

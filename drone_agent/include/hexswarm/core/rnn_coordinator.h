@@ -63,16 +63,22 @@ class RnnCoordinator final : public Coordinator {
   std::vector<int> approaching_;  // S per subarea
   std::vector<int> reported_open_;
   std::vector<double> penalty_;
-  static constexpr double kNoBid = 1e300;
-  std::vector<double> claim_bid_;  // per cell
-  std::vector<DroneId> claim_owner_;
-  std::vector<CellIndex> claimed_cells_;
-  struct Bound {
-    double lb;
-    double lb_plus_penalty;
-    SubareaId subarea;
+  // The end game's claims, sorted by cell: per claimed cell the best bid and
+  // its owner (a few entries per drone, not one per cell of the map).
+  struct Claim {
+    CellIndex cell;
+    double bid;
+    DroneId owner;
   };
-  std::vector<Bound> bounds_;
+  std::vector<Claim> claims_;
+  // The early exit's lower bounds by BFS level: a subarea j whose
+  // straight-line bound lb_j is at most the level g costs at least
+  // g + (lb_j + penalty_j), one farther at least lb_j + (lb_j + penalty_j);
+  // per k = ceil(lb_j), the least of the first (near_) and of the second
+  // (far_), then prefix minima of near_ and suffix minima of far_, so that
+  // a level's bound is two look-ups instead of a pass over the subareas.
+  std::vector<double> near_;
+  std::vector<double> far_;
 };
 
 }  // namespace hexswarm
