@@ -11,6 +11,7 @@ add_library(hexswarm_app
   src/version.cc
   ${CMAKE_CURRENT_BINARY_DIR}/generated/version_info.cc
   src/process.cc
+  src/host_memory.cc
 )
 add_library(hexswarm::app ALIAS hexswarm_app)
 target_include_directories(hexswarm_app PUBLIC

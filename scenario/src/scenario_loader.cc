@@ -1,7 +1,6 @@
 #include "hexswarm/scenario/scenario_loader.h"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -9,6 +8,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include "hexswarm/core/errors.h"
+#include "hexswarm/scenario/input_file.h"
+#include "hexswarm/scenario/scenario_limits.h"
+#include "hexswarm/scenario/strict_yaml.h"
 
 namespace hexswarm {
 namespace {
@@ -64,9 +66,11 @@ double Real(const YAML::Node& n, const std::string& key, double lo, double hi,
   return v;
 }
 
-double NonNegative(const YAML::Node& n, const std::string& key) {
-  return Real(n, key, 0.0, std::numeric_limits<double>::max(), false,
-              "a number >= 0");
+// Every real key is bounded, so that no product of them overflows.
+double NonNegative(const YAML::Node& n, const std::string& key, double hi) {
+  std::ostringstream allowed;
+  allowed << "a number from 0 to " << hi;
+  return Real(n, key, 0.0, hi, false, allowed.str());
 }
 
 bool Bool(const YAML::Node& n, const std::string& key) {
@@ -87,17 +91,20 @@ int Subarea(const YAML::Node& n) {
   return Int(YAML::Node(text), "subarea", 1, 1000);
 }
 
+std::string Num(double v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << v;
+  return out.str();
+}
+
 YAML::Node ParseText(const std::string& text, const std::string& origin) {
-  try {
-    YAML::Node root = YAML::Load(text);
-    if (root.IsNull()) return YAML::Node(YAML::NodeType::Map);
-    if (!root.IsMap()) {
-      throw ConfigError("(scenario)", origin, "a YAML mapping of key: value");
-    }
-    return root;
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError("(scenario)", origin, std::string("valid YAML: ") + e.what());
+  YAML::Node root = LoadStrictYaml(text, "(scenario)", origin);
+  if (root.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) {
+    throw ConfigError("(scenario)", origin, "a YAML mapping of key: value");
   }
+  return root;
 }
 
 void ApplyOverrides(YAML::Node* root, const Overrides& overrides) {
@@ -112,15 +119,20 @@ void ApplyOverrides(YAML::Node* root, const Overrides& overrides) {
     const auto dot = key.find('.');
     if (dot == std::string::npos) {
       (*root)[key] = value;
-    } else {
-      (*root)[key.substr(0, dot)][key.substr(dot + 1)] = value;
+      continue;
     }
+    YAML::Node parent = (*root)[key.substr(0, dot)];
+    if (parent.IsDefined() && !parent.IsNull() && !parent.IsMap()) {
+      throw ConfigError(key, "'" + text + "'",
+                        "a key of a map; '" + key.substr(0, dot) + "' is not one");
+    }
+    parent[key.substr(dot + 1)] = value;
   }
 }
 
 Scenario Build(const YAML::Node& root, const AlgorithmTable& algorithms) {
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = kv.first.Scalar();
     if (!TopKeys().count(key)) {
       std::string all;
       for (const auto& k : TopKeys()) all += (all.empty() ? "" : ", ") + k;
@@ -144,30 +156,30 @@ Scenario Build(const YAML::Node& root, const AlgorithmTable& algorithms) {
       throw ConfigError("grid", Show(n), "square or hex");
     }
   }
-  if (const auto n = root["width"]) s.grid.width = Int(n, "width", 1, 4096);
-  if (const auto n = root["height"]) s.grid.height = Int(n, "height", 1, 4096);
+  if (const auto n = root["width"]) s.grid.width = Int(n, "width", 1, kMaxGridSide);
+  if (const auto n = root["height"]) s.grid.height = Int(n, "height", 1, kMaxGridSide);
+  CheckGridCells(s.grid.width, s.grid.height);
   if (const auto n = root["subarea"]) s.grid.subarea = Subarea(n);
-  if (const auto n = root["drones"]) s.drones = Int(n, "drones", 1, 100000);
+  if (const auto n = root["drones"]) s.drones = Int(n, "drones", 1, kMaxDrones);
   if (const auto n = root["obstacles"]) {
     s.obstacles = Real(n, "obstacles", 0.0, 1.0, true, "a fraction in [0, 1)");
   }
-  if (const auto n = root["radius"]) s.agent.radius = NonNegative(n, "radius");
+  if (const auto n = root["radius"]) s.agent.radius = NonNegative(n, "radius", kMaxRadius);
   if (const auto n = root["relay"]) s.agent.relay = Bool(n, "relay");
-  if (const auto n = root["alpha"]) s.agent.alpha = NonNegative(n, "alpha");
-  if (const auto n = root["beta"]) s.agent.beta = NonNegative(n, "beta");
-  if (const auto n = root["mtbf"]) s.mtbf = NonNegative(n, "mtbf");
+  if (const auto n = root["alpha"]) s.agent.alpha = NonNegative(n, "alpha", kMaxWeight);
+  if (const auto n = root["beta"]) s.agent.beta = NonNegative(n, "beta", kMaxWeight);
+  if (const auto n = root["mtbf"]) s.mtbf = NonNegative(n, "mtbf", kMaxSteps);
   if (const auto n = root["mttr"]) {
-    s.mttr = Real(n, "mttr", 1.0, std::numeric_limits<double>::max(), false,
-                  "a number >= 1 (steps)");
+    s.mttr = Real(n, "mttr", 1.0, kMaxSteps, false, "a number of steps from 1 to 1e9");
   }
   if (const auto n = root["seed"]) {
     s.seed = As<std::uint64_t>(n, "seed", "an integer from 0 to 2^64-1");
   }
   if (const auto n = root["max_steps"]) {
-    s.max_steps = Int(n, "max_steps", 0, 1'000'000'000);
+    s.max_steps = Int(n, "max_steps", 0, static_cast<long long>(kMaxSteps));
   }
   if (const auto n = root["endgame_factor"]) {
-    s.agent.endgame_factor = NonNegative(n, "endgame_factor");
+    s.agent.endgame_factor = NonNegative(n, "endgame_factor", kMaxWeight);
   }
   if (const auto n = root["map_sharing"]) s.agent.map_sharing = Bool(n, "map_sharing");
   if (const auto n = root["silent_while_exploring"]) {
@@ -183,7 +195,7 @@ Scenario Build(const YAML::Node& root, const AlgorithmTable& algorithms) {
   if (const auto pso = root["pso"]) {
     if (!pso.IsMap()) throw ConfigError("pso", Show(pso), "a mapping of PSO constants");
     for (const auto& kv : pso) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = kv.first.Scalar();
       if (!PsoKeys().count(key)) {
         throw ConfigError("pso." + key, Show(kv.second),
                           "no such key; known: inertia, cognitive, social, "
@@ -191,12 +203,13 @@ Scenario Build(const YAML::Node& root, const AlgorithmTable& algorithms) {
       }
     }
     auto& p = s.agent.pso;
-    if (const auto n = pso["inertia"]) p.inertia = NonNegative(n, "pso.inertia");
-    if (const auto n = pso["cognitive"]) p.cognitive = NonNegative(n, "pso.cognitive");
-    if (const auto n = pso["social"]) p.social = NonNegative(n, "pso.social");
+    if (const auto n = pso["inertia"]) p.inertia = NonNegative(n, "pso.inertia", kMaxPsoConstant);
+    if (const auto n = pso["cognitive"]) p.cognitive = NonNegative(n, "pso.cognitive", kMaxPsoConstant);
+    if (const auto n = pso["social"]) p.social = NonNegative(n, "pso.social", kMaxPsoConstant);
     if (const auto n = pso["max_speed"]) {
-      p.max_speed = Real(n, "pso.max_speed", 0.0, 1e9, false, "a number > 0");
-      if (p.max_speed == 0.0) throw ConfigError("pso.max_speed", Show(n), "a number > 0");
+      const std::string allowed = "a number > 0, at most " + Num(kMaxRadius);
+      p.max_speed = Real(n, "pso.max_speed", 0.0, kMaxRadius, false, allowed);
+      if (p.max_speed == 0.0) throw ConfigError("pso.max_speed", Show(n), allowed);
     }
     if (const auto n = pso["cone_degrees"]) {
       p.cone_degrees = Real(n, "pso.cone_degrees", 0.0, 180.0, false,
@@ -207,13 +220,6 @@ Scenario Build(const YAML::Node& root, const AlgorithmTable& algorithms) {
     }
   }
   return s;
-}
-
-std::string Num(double v) {
-  std::ostringstream out;
-  out.precision(17);
-  out << v;
-  return out.str();
 }
 
 }  // namespace
@@ -228,11 +234,7 @@ Scenario LoadScenarioFromText(const std::string& yaml_text, const Overrides& ove
 Scenario LoadScenario(const std::string& yaml_path, const Overrides& overrides,
                       const AlgorithmTable& algorithms) {
   if (yaml_path.empty()) return LoadScenarioFromText("", overrides, algorithms);
-  std::ifstream in(yaml_path);
-  if (!in) throw ConfigError("config", "'" + yaml_path + "'", "a readable YAML file");
-  std::stringstream text;
-  text << in.rdbuf();
-  YAML::Node root = ParseText(text.str(), "'" + yaml_path + "'");
+  YAML::Node root = ParseText(ReadInputFile(yaml_path, "config"), "'" + yaml_path + "'");
   ApplyOverrides(&root, overrides);
   return Build(root, algorithms);
 }

@@ -90,6 +90,14 @@ INSTANTIATE_TEST_SUITE_P(
                       Bad{"run --set colour=red", "'colour'"},
                       Bad{"run --drones many", "'drones': 'many'"},
                       Bad{"run --config /nonexistent.yaml", "'config'"},
-                      Bad{"run --no-such-flag", "no-such-flag"}));
+                      Bad{"run --no-such-flag", "no-such-flag"},
+                      // Found by generated bad input: each ran, hung or
+                      // escaped as an exception that was not ours.
+                      Bad{"run --config /", "'config': '/' (not a regular file)"},
+                      Bad{"run --config /dev/zero", "'config': '/dev/zero'"},
+                      Bad{"run --config /proc/self/mem", "'config': '/proc/self/mem'"},
+                      Bad{"run --set width.x=1", "'width'"},
+                      Bad{"run --set pso.inertia=1e308", "'pso.inertia': '1e308'"},
+                      Bad{"run --width 4096 --height 4096 --drones 1", "'width'"}));
 
 }  // namespace

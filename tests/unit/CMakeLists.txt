@@ -9,6 +9,7 @@ add_executable(hexswarm_unit_tests
   rnn_coordinator_test.cc
   zones_test.cc
   scenario_flags_test.cc
+  scenario_limits_test.cc
 )
 target_include_directories(hexswarm_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(hexswarm_unit_tests PRIVATE

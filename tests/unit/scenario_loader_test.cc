@@ -1,10 +1,14 @@
 #include "hexswarm/scenario/scenario_loader.h"
 
+#include <cstdio>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "hexswarm/core/errors.h"
+#include "hexswarm/scenario/input_file.h"
+#include "hexswarm/scenario/scenario_limits.h"
 #include "hexswarm/sim/simulation.h"
 
 namespace hexswarm {
@@ -100,7 +104,59 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"subarea: 4x5", "subarea", "4x5"},
                       BadCase{"mttr: 0.5", "mttr", "0.5"},
                       BadCase{"pso: {speed: 3}", "pso.speed", "3"},
-                      BadCase{"drones: 2.5", "drones", "2.5"}));
+                      BadCase{"drones: 2.5", "drones", "2.5"},
+                      // Found by generated bad input: each was accepted, or
+                      // escaped as an exception that was not ours.
+                      BadCase{"width: 10\nwidth: 20", "width", "twice"},
+                      BadCase{"pso: {inertia: 1, inertia: 2}", "pso.inertia", "twice"},
+                      BadCase{"[a]: 1", "(scenario)", "[a]"},
+                      BadCase{"width: 10\n---\nwidth: 20", "(scenario)", "2 YAML documents"},
+                      BadCase{"pso: {inertia: 1e308}", "pso.inertia", "1e308"},
+                      BadCase{"pso: {social: .inf}", "pso.social", ".inf"},
+                      BadCase{"radius: 1e308", "radius", "1e308"},
+                      BadCase{"alpha: .nan", "alpha", ".nan"},
+                      BadCase{"mtbf: 1e300", "mtbf", "1e300"},
+                      BadCase{"pso: {max_speed: 1e12}", "pso.max_speed", "1e12"},
+                      BadCase{"width: 4096\nheight: 4096", "width", "16777216 cells"}));
+
+TEST(ScenarioLoader, AnOverrideBelowAScalarNamesItsKey) {
+  try {
+    LoadScenarioFromText("width: 5", {{"width.x", "1"}});
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "width.x");
+    EXPECT_NE(std::string(e.what()).find("'1'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(LoadScenarioFromText("pso: [1]", {{"pso.inertia", "1"}}), ConfigError);
+}
+
+TEST(ScenarioLoader, TheLargestMapLoads) {
+  const Scenario s = LoadScenarioFromText("width: 4096\nheight: 256", {});
+  EXPECT_EQ(static_cast<long long>(s.grid.width) * s.grid.height, kMaxGridCells);
+}
+
+// --config must name a regular file of bounded size: a directory, a device
+// that never ends or a pseudo-file is refused before it is read.
+TEST(ScenarioLoader, ConfigThatIsNotARegularFileIsRefused) {
+  for (const char* path : {"/", "/dev/zero", "/proc/self/mem", "/nonexistent/x.yaml"}) {
+    try {
+      LoadScenario(path, {});
+      FAIL() << path << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "config") << e.what();
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("regular file"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(ScenarioLoader, InputFileLargerThanItsBoundIsRefused) {
+  const std::string path = ::testing::TempDir() + "scenario_loader_big.yaml";
+  std::ofstream(path) << "width: 10\n# padding padding padding\n";
+  EXPECT_EQ(ReadInputFile(path, "config").substr(0, 9), "width: 10");
+  EXPECT_THROW(ReadInputFile(path, "config", 8), ConfigError);
+  std::remove(path.c_str());
+}
 
 TEST(ScenarioLoader, MissingFileAndBrokenYamlAreConfigErrors) {
   EXPECT_THROW(LoadScenario("/nonexistent/x.yaml", {}), ConfigError);

@@ -12,7 +12,9 @@
 #include "hexswarm/core/errors.h"
 #include "hexswarm/dds_world/agent_processes.h"
 #include "hexswarm/dds_world/launch.h"
+#include "hexswarm/app/host_memory.h"
 #include "hexswarm/scenario/scenario_flags.h"
+#include "hexswarm/scenario/scenario_limits.h"
 #include "hexswarm/transport/vendor_registry.h"
 
 namespace hexswarm::cli {
@@ -65,6 +67,9 @@ LaunchPlan Plan(LaunchOptions options) {
   }
   LaunchPlan plan;
   plan.scenario = LoadFromFlags(options.scenario, *options.algorithms);
+  // Every agent runs on this machine, each drone with its own participant.
+  CheckScenarioMemory(plan.scenario, plan.scenario.drones, plan.scenario.drones + 1,
+                      AvailableMemoryBytes());
   plan.world = WorldOptionsFrom(options.dds);
   plan.world.log = &std::cerr;
   plan.world.start_hint = "the agents' own errors are above";

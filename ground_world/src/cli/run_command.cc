@@ -8,7 +8,9 @@
 #include "hexswarm/world/metrics_report.h"
 #include "hexswarm/core/errors.h"
 #include "hexswarm/sim/simulation.h"
+#include "hexswarm/app/host_memory.h"
 #include "hexswarm/scenario/scenario_flags.h"
+#include "hexswarm/scenario/scenario_limits.h"
 #include "hexswarm/sweep/map_render.h"
 
 namespace hexswarm::cli {
@@ -26,6 +28,7 @@ constexpr std::size_t kPathSteps = 30;
 
 int Run(const RunOptions& options, const StopToken& stop) {
   const Scenario scenario = LoadFromFlags(options.scenario, *options.algorithms);
+  CheckScenarioMemory(scenario, scenario.drones, 0, AvailableMemoryBytes());
   sweep::CheckRenderOutputs(options.render);
   Simulation sim(scenario);  // validates the world before anything runs
   sweep::PathHistory paths(options.render.empty() ? 0 : kPathSteps);

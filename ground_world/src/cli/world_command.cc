@@ -9,7 +9,9 @@
 #include "hexswarm/dds_world/world_node.h"
 #include "hexswarm/core/errors.h"
 #include "hexswarm/transport/transport_factory.h"
+#include "hexswarm/app/host_memory.h"
 #include "hexswarm/scenario/scenario_flags.h"
+#include "hexswarm/scenario/scenario_limits.h"
 
 namespace hexswarm::cli {
 namespace {
@@ -32,6 +34,7 @@ std::string StartHint(const RunNaming& naming, const std::string& vendor) {
 
 int RunWorld(const WorldOptions& options, const StopToken& stop) {
   const Scenario scenario = LoadFromFlags(options.scenario, *options.algorithms);
+  CheckScenarioMemory(scenario, 0, 1, AvailableMemoryBytes());
   WorldNodeOptions world_options = WorldOptionsFrom(options.dds);
   world_options.checkpoint_file = options.checkpoint;
   world_options.resume = options.resume;
