@@ -1,6 +1,8 @@
 #include "hexswarm/core/grid.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <queue>
 #include <set>
 #include <vector>
@@ -215,6 +217,24 @@ TEST(Grid, RefusesNonPositiveSizes) {
   EXPECT_THROW(Grid(Spec(GridKind::kHex, 0, 5, 2)), ConfigError);
   EXPECT_THROW(Grid(Spec(GridKind::kSquare, 5, -1, 2)), ConfigError);
   EXPECT_THROW(Grid(Spec(GridKind::kSquare, 5, 5, 0)), ConfigError);
+}
+
+// A point or radius far outside the map (a PSO particle thrown away by huge
+// constants) or not a number: no int overflow (UBSan found one), and only
+// the cells that really are near.
+TEST(Grid, CellsNearAFarOrNonFinitePoint) {
+  for (GridKind kind : {GridKind::kSquare, GridKind::kHex}) {
+    const Grid g(Spec(kind, 12, 9, 3));
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(g.CellsNear({5, 5}, 1e308).size(), static_cast<std::size_t>(g.num_cells()));
+    EXPECT_TRUE(g.CellsNear({1e300, -1e300}, 1.0).empty());
+    EXPECT_TRUE(g.CellsNear({-1e12, 4}, 3.0).empty());
+    EXPECT_TRUE(g.CellsNear({nan, 4}, 3.0).empty());
+    EXPECT_TRUE(g.CellsNear({4, 4}, nan).empty());
+    EXPECT_TRUE(g.CellsNear({inf, 4}, 3.0).empty());
+    EXPECT_EQ(g.CellsNear(g.Centre(g.Index(3, 3)), 0.0), std::vector<CellIndex>{g.Index(3, 3)});
+  }
 }
 
 }  // namespace

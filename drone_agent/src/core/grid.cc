@@ -161,11 +161,16 @@ bool Grid::AreMoveNeighbours(CellIndex a, CellIndex b) const {
 std::vector<CellIndex> Grid::CellsNear(const Eigen::Vector2d& p, double radius) const {
   // Centres are at most 1 apart per index step in x (sqrt(3)/2 on hex) and
   // y, so a box of radius + 1 around the point holds every candidate.
+  // The box is clamped in double, so that a far or non-finite point or
+  // radius cannot overflow an int (NaN gives an empty box).
+  const auto clamped = [](double v, int lo, int hi) {
+    return v >= lo ? (v <= hi ? static_cast<int>(v) : hi) : lo;
+  };
   const double sx = kind() == GridKind::kHex ? std::sqrt(3.0) / 2.0 : 1.0;
-  const int x0 = std::max(0, static_cast<int>(std::floor((p.x() - radius) / sx)) - 1);
-  const int x1 = std::min(width() - 1, static_cast<int>(std::ceil((p.x() + radius) / sx)) + 1);
-  const int y0 = std::max(0, static_cast<int>(std::floor(p.y() - radius)) - 1);
-  const int y1 = std::min(height() - 1, static_cast<int>(std::ceil(p.y() + radius)) + 1);
+  const int x0 = clamped(std::floor((p.x() - radius) / sx) - 1, 0, width());
+  const int x1 = clamped(std::ceil((p.x() + radius) / sx) + 1, -1, width() - 1);
+  const int y0 = clamped(std::floor(p.y() - radius) - 1, 0, height());
+  const int y1 = clamped(std::ceil(p.y() + radius) + 1, -1, height() - 1);
   std::vector<CellIndex> out;
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
