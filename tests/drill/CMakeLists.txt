@@ -9,6 +9,8 @@ add_executable(drill_unit_tests
 )
 target_link_libraries(drill_unit_tests PRIVATE
   hexswarm::drill GTest::gtest_main hexswarm::warnings)
+target_compile_definitions(drill_unit_tests PRIVATE
+  HEXSWARM_DRILLS_DIR="${CMAKE_SOURCE_DIR}/deploy/drills")
 gtest_discover_tests(drill_unit_tests PROPERTIES LABELS unit)
 
 # A restarted agent gets its map back from its peers (DroneAgent::Rejoin).

@@ -2,6 +2,8 @@
 #include "hexswarm/drill/drill_spec.h"
 #include "hexswarm/drill/kernel_check.h"
 
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 namespace hexswarm::drill {
@@ -136,6 +138,77 @@ TEST(DrillSpecTest, RefusesBadValuesWithTheirKey) {
   EXPECT_EQ(refused_key("name: t\nfaults:\n  - loss: {percent: 1}\n    rate: {rate: 1kbit}\n"),
             "faults[0].rate");
   EXPECT_EQ(refused_key("name: t\nbogus: 1\n"), "bogus");
+}
+
+// Found by generated bad input: each was accepted (a NaN duration made the
+// runner busy-loop; at_step x tick_ms overflowed an int to 0.004 s; a bad
+// scenario value was found only after every host had started) or escaped as
+// an exception that was not ours.
+TEST(DrillSpecTest, RefusesWhatGeneratedBadInputGotThrough) {
+  auto refused = [](const std::string& yaml) {
+    try {
+      ParseDrill(yaml);
+    } catch (const ConfigError& e) {
+      return e.key() + " | " + e.what();
+    }
+    return std::string("(accepted)");
+  };
+  auto key_of = [&](const std::string& yaml) {
+    const std::string r = refused(yaml);
+    return r.substr(0, r.find(" | "));
+  };
+  EXPECT_EQ(key_of("name: [a]\n"), "name");
+  EXPECT_EQ(key_of("name: t\nworkload: {a: 1}\n"), "workload");
+  EXPECT_EQ(key_of("name: t\nname: u\n"), "name");
+  EXPECT_EQ(key_of("name: t\n---\nname: u\n"), "drill");
+  EXPECT_EQ(key_of("[name]: t\n"), "drill");
+  EXPECT_EQ(key_of("name: t\nduration_s: .nan\n"), "duration_s");
+  EXPECT_EQ(key_of("name: t\nduration_s: .inf\n"), "duration_s");
+  EXPECT_EQ(key_of("name: t\nfaults:\n  - loss: {percent: 10}\n    at_s: .nan\n"),
+            "faults[0].at_s");
+  EXPECT_EQ(key_of("name: t\nfaults:\n  - loss: {percent: 10}\n    until_s: .nan\n"),
+            "faults[0].until_s");
+  EXPECT_EQ(key_of("name: t\nfaults:\n  - loss: {percent: 10}\n    at_s: -1\n"),
+            "faults[0].at_s");
+  EXPECT_EQ(key_of("name: t\nfaults:\n  - loss: {percent: 10}\n    at_step: 42949673\n"),
+            "faults[0].at_step");
+  EXPECT_EQ(key_of("name: t\nfaults:\n  - loss: {percent: 10}\n    at_step: -3\n"),
+            "faults[0].at_step");
+  EXPECT_EQ(key_of("name: t\nfaults:\n  - bursty_loss: {bad_percent: 50, mean_bad_s: .nan}\n"),
+            "faults[0].bursty_loss.mean_bad_s");
+  EXPECT_EQ(key_of("name: t\nfaults:\n  - loss: {percent: 10, percent: 20}\n"),
+            "faults[0].loss.percent");
+  const std::string width = refused("name: t\nworkload: swarm\nscenario: {width: \"-5\"}\n");
+  EXPECT_EQ(width.substr(0, width.find(" | ")), "scenario.width") << width;
+  EXPECT_NE(width.find("'-5'"), std::string::npos) << width;
+  EXPECT_EQ(key_of("name: t\nworkload: swarm\nscenario: {colour: red}\n"), "scenario.colour");
+  // Drones are the drill's agents: a map too small for them is refused too.
+  EXPECT_EQ(key_of("name: t\nagents: 8\nworkload: swarm\nscenario: {width: 2, height: 2}\n"),
+            "scenario.drones");
+  EXPECT_EQ(refused("name: t\nworkload: swarm\nscenario: {width: 12, height: 12}\n"),
+            "(accepted)");
+}
+
+TEST(DrillSpecTest, ADrillFileMustBeARegularFile) {
+  for (const char* path : {"/", "/dev/zero", "/nonexistent/drill.yaml"}) {
+    try {
+      LoadDrill(path);
+      ADD_FAILURE() << path << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "drill") << e.what();
+    }
+  }
+}
+
+// The stricter checks above still take every drill we ship.
+TEST(DrillSpecTest, EveryShippedDrillLoads) {
+  int drills = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(HEXSWARM_DRILLS_DIR)) {
+    if (entry.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(LoadDrill(entry.path().string())) << entry.path();
+    ++drills;
+  }
+  EXPECT_GT(drills, 5);
 }
 
 }  // namespace

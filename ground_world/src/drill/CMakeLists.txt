@@ -21,7 +21,7 @@ target_include_directories(hexswarm_drill PUBLIC
 target_link_libraries(hexswarm_drill
   PUBLIC hexswarm::core hexswarm::app hexswarm::doctor nlohmann_json::nlohmann_json
   PRIVATE hexswarm::vendor_registry hexswarm::world
-    hexswarm::qos yaml-cpp fmt::fmt hexswarm::warnings)
+    hexswarm::qos hexswarm::scenario hexswarm::strict_yaml yaml-cpp fmt::fmt hexswarm::warnings)
 
 add_executable(hexswarm_drill_probe probe_main.cc)
 target_link_libraries(hexswarm_drill_probe PRIVATE

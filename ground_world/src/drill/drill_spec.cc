@@ -1,14 +1,16 @@
 #include "hexswarm/drill/drill_spec.h"
 
 #include <algorithm>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
 #include "fault_kinds.h"
 #include "hexswarm/drill/kernel_check.h"
+#include "hexswarm/scenario/input_file.h"
+#include "hexswarm/scenario/scenario_loader.h"
+#include "hexswarm/scenario/strict_yaml.h"
+#include "hexswarm/world/world.h"
 
 namespace hexswarm::drill {
 namespace {
@@ -38,6 +40,11 @@ std::vector<std::string> HostList(const YAML::Node& node, const std::string& key
   return YamlAs<std::vector<std::string>>(node, key, "a host name or a list of them");
 }
 
+// A drill lasts at most an hour; every time in it is checked against that
+// bound (and a step converted in double, so that at_step x tick_ms cannot
+// overflow an int).
+constexpr double kMaxDrillSeconds = 3600;
+
 double Seconds(const YAML::Node& entry, const std::string& base, int tick_ms,
                std::size_t index, double fallback) {
   const auto s = entry[base + "_s"];
@@ -45,12 +52,30 @@ double Seconds(const YAML::Node& entry, const std::string& base, int tick_ms,
   if (s && step) {
     throw ConfigError(Where(index, base + "_s"), "(and " + base + "_step)", "one of them");
   }
-  if (s) return YamlAs<double>(s, Where(index, base + "_s"), "seconds, a number >= 0");
+  if (s) {
+    const std::string what = "seconds, a number from 0 to 3600";
+    const double v = YamlAs<double>(s, Where(index, base + "_s"), what);
+    if (!(v >= 0 && v <= kMaxDrillSeconds)) {
+      throw ConfigError(Where(index, base + "_s"), "'" + s.Scalar() + "'", what);
+    }
+    return v;
+  }
   if (step) {
-    return YamlAs<int>(step, Where(index, base + "_step"), "a step, an integer >= 0") *
-           tick_ms / 1000.0;
+    const std::string what = "a step, an integer >= 0 with step x tick_ms at most 3600 s";
+    const long long n = YamlAs<long long>(step, Where(index, base + "_step"), what);
+    const double v = static_cast<double>(n) * tick_ms / 1000.0;
+    if (n < 0 || v > kMaxDrillSeconds) {
+      throw ConfigError(Where(index, base + "_step"), "'" + step.Scalar() + "'", what);
+    }
+    return v;
   }
   return fallback;
+}
+
+// A plain text value (a name, a workload): a list or a map is refused.
+std::string Text(const YAML::Node& node, const std::string& key, const std::string& what) {
+  if (!node.IsScalar()) throw ConfigError(key, "'" + YAML::Dump(node) + "'", what);
+  return node.Scalar();
 }
 
 // The one fault an entry names (its key).
@@ -86,7 +111,6 @@ Fault ParseFault(const YAML::Node& entry, std::size_t index, int tick_ms) {
   fault.kind = handler.kind;
   fault.at_s = Seconds(entry, "at", tick_ms, index, 0);
   fault.until_s = Seconds(entry, "until", tick_ms, index, -1);
-  if (fault.at_s < 0) throw ConfigError(Where(index, "at_s"), std::to_string(fault.at_s), ">= 0");
   if (fault.until_s >= 0 && fault.until_s <= fault.at_s) {
     throw ConfigError(Where(index, "until_s"), std::to_string(fault.until_s), "> at_s");
   }
@@ -94,6 +118,22 @@ Fault ParseFault(const YAML::Node& entry, std::size_t index, int tick_ms) {
   if (args.Has("hosts")) fault.hosts = HostList(args.body()["hosts"], args.Key("hosts"));
   handler.parse(args, &fault);
   return fault;
+}
+
+// The swarm's scenario (drones = agents, then the drill's keys, as the
+// runner passes them) is checked by the scenario loader and its map built
+// now, not when the hosts are up: a bad value names its key as
+// scenario.<key>.
+void CheckScenario(const DrillSpec& spec) {
+  Overrides overrides = {{"drones", std::to_string(spec.agents)}};
+  overrides.insert(overrides.end(), spec.scenario.begin(), spec.scenario.end());
+  try {
+    const Scenario s = LoadScenarioFromText("", overrides);
+    const Grid grid(s.grid);
+    World(grid, s.obstacles, s.seed).PlaceDrones(s.drones, s.seed);
+  } catch (const ConfigError& e) {
+    throw ConfigError("scenario." + e.key(), e.value(), e.allowed());
+  }
 }
 
 }  // namespace
@@ -116,26 +156,21 @@ std::vector<std::string> DrillSpec::AgentHosts() const {
 }
 
 DrillSpec ParseDrill(const std::string& yaml_text) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError("drill", "(YAML error)", std::string("valid YAML: ") + e.what());
-  }
+  const YAML::Node root = LoadStrictYaml(yaml_text, "drill", "(drill file)");
   if (!root.IsMap()) throw ConfigError("drill", "(not a map)", "a YAML map");
   CheckKeys(root, "", {"name", "description", "agents", "duration_s", "workload", "tick_ms",
                        "period_ms", "scenario", "faults"});
   DrillSpec spec;
   if (!root["name"]) throw ConfigError("name", "(missing)", "a drill name");
-  spec.name = root["name"].as<std::string>();
-  if (root["description"]) spec.description = root["description"].as<std::string>();
+  spec.name = Text(root["name"], "name", "a drill name");
+  if (root["description"]) spec.description = Text(root["description"], "description", "a text");
   if (root["agents"]) spec.agents = YamlAs<int>(root["agents"], "agents", "an integer 2..32");
   if (spec.agents < 2 || spec.agents > 32) throw ConfigError("agents", std::to_string(spec.agents), "2..32");
   if (root["duration_s"]) spec.duration_s = YamlAs<double>(root["duration_s"], "duration_s", "seconds > 0");
-  if (spec.duration_s <= 0 || spec.duration_s > 3600) {
+  if (!(spec.duration_s > 0 && spec.duration_s <= kMaxDrillSeconds)) {  // NaN too
     throw ConfigError("duration_s", std::to_string(spec.duration_s), "(0, 3600]");
   }
-  if (root["workload"]) spec.workload = root["workload"].as<std::string>();
+  if (root["workload"]) spec.workload = Text(root["workload"], "workload", "probe, swarm");
   if (spec.workload != "probe" && spec.workload != "swarm") {
     throw ConfigError("workload", "'" + spec.workload + "'", "probe, swarm");
   }
@@ -146,6 +181,7 @@ DrillSpec ParseDrill(const std::string& yaml_text) {
   if (root["scenario"]) {
     spec.scenario = YamlAs<std::map<std::string, std::string>>(root["scenario"], "scenario", "a map of scenario keys");
   }
+  CheckScenario(spec);
   std::set<std::string> known = {"world"};
   for (const auto& h : spec.AgentHosts()) known.insert(h);
   if (root["faults"]) {
@@ -179,12 +215,6 @@ DrillSpec ParseDrill(const std::string& yaml_text) {
   return spec;
 }
 
-DrillSpec LoadDrill(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw ConfigError("drill", "'" + path + "'", "a readable drill file");
-  std::stringstream text;
-  text << file.rdbuf();
-  return ParseDrill(text.str());
-}
+DrillSpec LoadDrill(const std::string& path) { return ParseDrill(ReadInputFile(path, "drill")); }
 
 }  // namespace hexswarm::drill

@@ -49,8 +49,9 @@ int FaultArgs::Percent(const std::string& key, int fallback) const {
 }
 
 double FaultArgs::PositiveSeconds(const std::string& key, double fallback) const {
-  const double value = Has(key) ? YamlAs<double>(body_[key], Key(key), "seconds > 0") : fallback;
-  if (value <= 0) throw ConfigError(Key(key), std::to_string(value), "seconds > 0");
+  const std::string what = "seconds, a number > 0 and at most 3600";
+  const double value = Has(key) ? YamlAs<double>(body_[key], Key(key), what) : fallback;
+  if (!(value > 0 && value <= 3600)) throw ConfigError(Key(key), std::to_string(value), what);
   return value;
 }
 

@@ -45,11 +45,17 @@ class ConfigError : public BadInputError {
               const std::string& allowed)
       : BadInputError("invalid value for '" + key + "': " + value + " (allowed: " +
                       allowed + ")"),
-        key_(key) {}
+        key_(key),
+        value_(value),
+        allowed_(allowed) {}
   const std::string& key() const { return key_; }
+  const std::string& value() const { return value_; }
+  const std::string& allowed() const { return allowed_; }
 
  private:
   std::string key_;
+  std::string value_;
+  std::string allowed_;
 };
 
 // A transport failed (a vendor call returned an error, a vendor was named but
