@@ -55,5 +55,52 @@ TEST(WorldCheckpointTest, RefusesBadFilesAndOtherScenarios) {
   EXPECT_THROW(run.Restore(other), ConfigError);
 }
 
+// Found with generated checkpoints: a position outside the map was used by
+// the next observation (a SEGV; heap-buffer-overflow under ASan). Each bad
+// value is refused, naming it, before any of the state is taken.
+TEST(WorldCheckpointTest, RefusesStateOutsideThisMap) {
+  const Grid grid(GridSpec{GridKind::kSquare, 10, 10, 5});
+  const World world(grid, 0.2, 7);
+  WorldRun run(world, world.PlaceDrones(3, 7));
+  const WorldRun::State good = run.Snapshot();
+  CellIndex obstacle = 0;
+  while (!world.IsObstacle(obstacle)) ++obstacle;
+  CellIndex unvisited = 0;
+  while (world.IsObstacle(unvisited) || good.visits[unvisited] != 0) ++unvisited;
+  const auto refused_key = [&](const WorldRun::State& s) {
+    WorldRun target(world, world.PlaceDrones(3, 7));
+    try {
+      target.Restore(s);
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(target.positions(), good.positions) << "changed before it was refused";
+      return e.key();
+    }
+    return std::string("(accepted)");
+  };
+  for (const CellIndex bad : {CellIndex{-1}, CellIndex{100}, CellIndex{9999999}, obstacle, unvisited}) {
+    WorldRun::State s = good;
+    s.positions[1] = bad;
+    EXPECT_EQ(refused_key(s), "checkpoint.positions[1]") << bad;
+  }
+  WorldRun::State s = good;
+  s.step = -4;
+  EXPECT_EQ(refused_key(s), "checkpoint.step");
+  s = good;
+  s.steps_to_90pct = 5;  // after the checkpoint's step 0
+  EXPECT_EQ(refused_key(s), "checkpoint.steps_to_90pct");
+  EXPECT_EQ(refused_key(good), "(accepted)");
+}
+
+TEST(WorldCheckpointTest, ACheckpointFileMustBeARegularFile) {
+  for (const char* path : {"/", "/dev/zero", "/nonexistent/checkpoint.json"}) {
+    try {
+      LoadCheckpoint(path);
+      ADD_FAILURE() << path << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "resume") << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hexswarm

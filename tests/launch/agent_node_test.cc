@@ -138,5 +138,29 @@ TEST_F(AgentNodeStart, NoEarlyObservationStillStarts) {
   EXPECT_EQ(events_[0], "beat " + std::to_string(static_cast<int>(AgentState::kReady)));
 }
 
+// An observation arrives from the wire: one whose position is not a cell of
+// the map (an out-of-range position was read past the grid's arrays) or that
+// is another drone's is refused and counted, never acted on.
+TEST_F(AgentNodeStart, AnObservationOutsideTheMapIsRefusedAndCounted) {
+  for (const CellIndex bad : {CellIndex{-7}, CellIndex{900}}) {
+    Observation obs;
+    obs.drone = 0;
+    obs.step = 0;
+    obs.position = bad;
+    events_.clear();
+    const AgentNodeResult r = RunWith(obs, false);
+    EXPECT_EQ(r.end, AgentNodeResult::End::kRunOver);
+    EXPECT_EQ(r.bad_observations, 1u) << bad;
+    EXPECT_EQ(r.dropped(), 1u) << bad;
+    ASSERT_FALSE(events_.empty());
+    EXPECT_EQ(events_[0], "beat " + std::to_string(static_cast<int>(AgentState::kReady)));
+  }
+  Observation other;
+  other.drone = 1;
+  other.step = 0;
+  other.position = NearBorder();
+  EXPECT_EQ(RunWith(other, false).bad_observations, 1u);
+}
+
 }  // namespace
 }  // namespace hexswarm

@@ -32,7 +32,8 @@ constexpr milliseconds kPrepareTimeout{2000};
 AgentNode::AgentNode(const Grid& grid, const AgentParams& params, DroneId id, int num_drones,
                      std::uint64_t seed, SwarmTransport* transport, AgentWorldLink* link,
                      AgentNodeOptions options, std::ostream* log)
-    : zones_(grid, params.radius),
+    : num_cells_(grid.num_cells()),
+      zones_(grid, params.radius),
       agent_(grid, params, id, num_drones, seed),
       id_(id),
       transport_(transport),
@@ -41,6 +42,12 @@ AgentNode::AgentNode(const Grid& grid, const AgentParams& params, DroneId id, in
       log_(log),
       gatherer_(id, options.mode == RunMode::kLockstep) {
   if (options.rejoin) agent_.Rejoin();
+}
+
+bool AgentNode::Plausible(const Observation& obs) {
+  if (obs.drone == id_ && obs.position >= 0 && obs.position < num_cells_) return true;
+  ++result_.bad_observations;
+  return false;
 }
 
 void AgentNode::Beat(Step step, AgentState state, bool force) {
@@ -60,6 +67,7 @@ std::optional<Observation> AgentNode::Prepare(const std::atomic<bool>& stop) {
   std::optional<Observation> first;
   while (!first && !stop.load() && Clock::now() < until) {
     for (Observation& o : link_->TakeObservations()) {  // normally one, of step 0
+      if (!Plausible(o)) continue;
       if (!first || o.step > first->step) first = o;
     }
     if (!first) std::this_thread::sleep_for(milliseconds(5));
@@ -113,6 +121,7 @@ AgentNodeResult AgentNode::Run(const std::atomic<bool>& stop) {
     early.reset();
     while (!obs && !stop.load() && Clock::now() < deadline + options_.tick_timeout) {
       obs = link_->WaitForObservation(tick->step, kSlice);
+      if (obs && !Plausible(*obs)) obs.reset();
     }
     if (!obs) break;
     if (!StepOnce(*tick, *obs, stop)) break;

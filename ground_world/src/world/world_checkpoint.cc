@@ -2,11 +2,11 @@
 
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "hexswarm/core/errors.h"
+#include "hexswarm/scenario/input_file.h"
 
 namespace hexswarm {
 namespace {
@@ -75,11 +75,7 @@ void SaveCheckpoint(const std::string& path, const WorldRun::State& state) {
 }
 
 WorldRun::State LoadCheckpoint(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError("resume", "'" + path + "'", "a readable checkpoint file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseCheckpoint(text.str());
+  return ParseCheckpoint(ReadInputFile(path, "resume"));
 }
 
 }  // namespace hexswarm

@@ -75,6 +75,24 @@ void WorldRun::Restore(const State& state) {
                                         std::to_string(state.visits.size()) + " cells)",
                       "a checkpoint of this scenario");
   }
+  // Every value is checked before any is used: a position outside the map
+  // was read past the grid's arrays by the next observation.
+  const Grid& grid = world_->grid();
+  for (std::size_t d = 0; d < state.positions.size(); ++d) {
+    const CellIndex c = state.positions[d];
+    if (c < 0 || c >= grid.num_cells() || world_->IsObstacle(c) || state.visits[c] == 0) {
+      throw ConfigError("checkpoint.positions[" + std::to_string(d) + "]", std::to_string(c),
+                        "a visited free cell of this map, 0 to " +
+                            std::to_string(grid.num_cells() - 1));
+    }
+  }
+  if (state.step < 0) {
+    throw ConfigError("checkpoint.step", std::to_string(state.step), "a step >= 0");
+  }
+  if (state.steps_to_90pct < -1 || state.steps_to_90pct > state.step) {
+    throw ConfigError("checkpoint.steps_to_90pct", std::to_string(state.steps_to_90pct),
+                      "-1 or a step from 0 to the checkpoint's step");
+  }
   step_ = state.step;
   positions_ = state.positions;
   visits_ = state.visits;

@@ -44,7 +44,10 @@ struct AgentNodeResult {
   RxDrops drops;               // refused by the DroneAgent
   std::uint64_t bad_step = 0;  // refused by the gatherer
   std::uint64_t gather_timeouts = 0;
-  std::uint64_t dropped() const { return drops.total() + bad_step; }
+  // Observations refused: another drone's, or a position outside the map
+  // (from the wire, so never trusted).
+  std::uint64_t bad_observations = 0;
+  std::uint64_t dropped() const { return drops.total() + bad_step + bad_observations; }
 };
 
 class AgentNode {
@@ -65,7 +68,11 @@ class AgentNode {
   bool StepOnce(const Tick& tick, const Observation& obs, const std::atomic<bool>& stop);
   void Gather(const std::atomic<bool>& stop);
   void Beat(Step step, AgentState state, bool force);
+  // False (and counted) for an observation that is not this drone's or whose
+  // position is not a cell of the map.
+  bool Plausible(const Observation& obs);
 
+  int num_cells_;
   ZoneMap zones_;
   DroneAgent agent_;
   DroneId id_;
