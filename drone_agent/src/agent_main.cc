@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include "hexswarm/app/cli_main.h"
+#include "hexswarm/app/host_memory.h"
 #include "hexswarm/app/stop_token.h"
 #include "hexswarm/app/version.h"
 #include "hexswarm/core/errors.h"
@@ -23,6 +24,7 @@
 #include "hexswarm/node/agent_node.h"
 #include "hexswarm/node/run_config.h"
 #include "hexswarm/scenario/scenario_flags.h"
+#include "hexswarm/scenario/scenario_limits.h"
 #include "hexswarm/transport/transport_factory.h"
 
 namespace {
@@ -67,8 +69,18 @@ int RunOne(const AgentFlags& flags, const hexswarm::Scenario& scenario, const he
   return hexswarm::InterruptedError::ExitCodeFor(stop.signal());
 }
 
+// The most drones one drone_agent runs (--id a,b,...).
+constexpr int kMaxIdsPerProcess = 256;
+
 int RunAgent(const AgentFlags& flags, const hexswarm::StopToken& stop) {
   const hexswarm::Scenario scenario = hexswarm::LoadFromFlags(flags.scenario);
+  // Bounded before any thread or participant exists (5,000 ids once grew to
+  // thousands of threads and 10 GB): one thread and one participant each.
+  if (flags.ids.size() > static_cast<std::size_t>(kMaxIdsPerProcess)) {
+    throw hexswarm::ConfigError("id", std::to_string(flags.ids.size()) + " ids",
+                                "at most " + std::to_string(kMaxIdsPerProcess) +
+                                    " drones in one process (start more processes)");
+  }
   for (std::size_t i = 0; i < flags.ids.size(); ++i) {
     const int id = flags.ids[i];
     if (id < 0 || id >= scenario.drones) {
@@ -80,6 +92,8 @@ int RunAgent(const AgentFlags& flags, const hexswarm::StopToken& stop) {
       throw hexswarm::ConfigError("id", std::to_string(id), "each drone once");
     }
   }
+  const auto here = static_cast<long long>(flags.ids.size());
+  hexswarm::CheckScenarioMemory(scenario, here, here, hexswarm::AvailableMemoryBytes());
   std::string vendor;
   try {
     vendor = hexswarm::ResolveVendor(flags.dds);
@@ -134,7 +148,7 @@ int main(int argc, char** argv) {
   flags.naming.qos_dir = hexswarm::DefaultQosDir();
   app.add_option("--dds", flags.dds,
                  hexswarm::DescribeVendorChoices(false) + " (" + hexswarm::kVendorDefaultHelp + ")");
-  app.add_option("--id", flags.ids, "this drone's id, 0 to drones - 1 (several: one thread each)")
+  app.add_option("--id", flags.ids, "this drone's id, 0 to drones - 1 (several, at most 256: one thread each)")
       ->required()
       ->delimiter(',');
   app.add_option("--mode", flags.mode, "lockstep or realtime");

@@ -10,10 +10,11 @@ gtest_discover_tests(hexswarm_integration_tests PROPERTIES LABELS integration)
 add_executable(hexswarm_cli_tests cli_test.cc)
 target_include_directories(hexswarm_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(hexswarm_cli_tests PRIVATE
-  GROUND_WORLD_BIN="$<TARGET_FILE:ground_world>")
+  GROUND_WORLD_BIN="$<TARGET_FILE:ground_world>"
+  DRONE_AGENT_BIN="$<TARGET_FILE:drone_agent>")
 target_link_libraries(hexswarm_cli_tests PRIVATE
   hexswarm::app nlohmann_json::nlohmann_json GTest::gtest_main hexswarm::warnings)
-add_dependencies(hexswarm_cli_tests ground_world)
+add_dependencies(hexswarm_cli_tests ground_world drone_agent)
 gtest_discover_tests(hexswarm_cli_tests PROPERTIES LABELS integration)
 
 add_executable(hexswarm_sweep_tests sweep_test.cc)

@@ -98,6 +98,26 @@ INSTANTIATE_TEST_SUITE_P(
                       Bad{"run --config /proc/self/mem", "'config': '/proc/self/mem'"},
                       Bad{"run --set width.x=1", "'width'"},
                       Bad{"run --set pso.inertia=1e308", "'pso.inertia': '1e308'"},
-                      Bad{"run --width 4096 --height 4096 --drones 1", "'width'"}));
+                      Bad{"run --width 4096 --height 4096 --drones 1", "'width'"},
+                      Bad{"world --config /dev/zero", "'config': '/dev/zero'"}));
+
+// drone_agent refuses what it cannot run before any thread or participant
+// exists (5,000 ids once grew to thousands of threads and 10 GB).
+TEST(DroneAgentCli, RefusesTooManyIdsAndBadDomainsBeforeStarting) {
+  std::string ids = "0";
+  for (int i = 1; i < 300; ++i) ids += "," + std::to_string(i);
+  const Result many = hexswarm::testing::RunCommand(std::string(DRONE_AGENT_BIN) +
+                                                    " --dds cyclonedds --drones 300 --id " + ids);
+  EXPECT_EQ(many.code, 2) << many.out;
+  EXPECT_NE(many.out.find("'id': 300 ids"), std::string::npos) << many.out;
+  const Result domain = hexswarm::testing::RunCommand(std::string(DRONE_AGENT_BIN) +
+                                                      " --id 0 --domain-base -5");
+  EXPECT_EQ(domain.code, 2) << domain.out;
+  EXPECT_NE(domain.out.find("--domain-base"), std::string::npos) << domain.out;
+  const Result id = hexswarm::testing::RunCommand(std::string(DRONE_AGENT_BIN) +
+                                                  " --dds cyclonedds --drones 3 --id 5");
+  EXPECT_EQ(id.code, 2) << id.out;
+  EXPECT_NE(id.out.find("'id': 5"), std::string::npos) << id.out;
+}
 
 }  // namespace

@@ -179,6 +179,44 @@ TEST_F(SweepTest, RefusesToOverwriteAndBadShards) {
   EXPECT_EQ(Gw("sweep --preset tiny --no-plots --shard x --out " + Dir("bad")).code, 2);
 }
 
+// Found by generated bad input: each escaped as an exception that was not
+// ours (or allocated without bound) instead of exit 2 naming the key.
+TEST_F(SweepTest, RefusesUnboundedFlagsAndRowsOfAnotherPlan) {
+  ASSERT_EQ(full_.code, 0) << full_.out;
+  const Result shard = Gw("sweep --preset tiny --no-plots --shard 1/2147483647 --out " + Dir("bad"));
+  EXPECT_EQ(shard.code, 2) << shard.out;
+  EXPECT_NE(shard.out.find("'shard'"), std::string::npos) << shard.out;
+  const Result jobs = Gw("sweep --preset tiny --no-plots --jobs 100000 --out " + Dir("bad"));
+  EXPECT_EQ(jobs.code, 2) << jobs.out;
+  EXPECT_NE(jobs.out.find("'jobs': 100000"), std::string::npos) << jobs.out;
+  const fs::path file = fs::path(Dir("a_file"));
+  std::ofstream(file) << "not a directory\n";
+  const Result out = Gw("sweep --preset tiny --no-plots --out " + file.string());
+  EXPECT_EQ(out.code, 2) << out.out;
+  EXPECT_NE(out.out.find("'out'"), std::string::npos) << out.out;
+  // A resumed row whose param_id is not one of its cell's parameter sets.
+  const fs::path dir = Dir("foreign_row");
+  fs::create_directories(dir);
+  const auto lines = Lines(fs::path(Dir("full")) / "runs.csv");
+  {
+    std::ofstream partial(dir / "runs.partial.csv");
+    partial << lines[0] << "\n";
+    auto f = Fields(lines[1]);
+    const auto header = Fields(lines[0]);
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == "param_id") f[i] = "9999";
+    }
+    std::string row;
+    for (std::size_t i = 0; i < f.size(); ++i) row += (i ? "," : "") + f[i];
+    partial << row << "\n";
+  }
+  fs::copy_file(fs::path(Dir("full")) / "sweep.json", dir / "sweep.json");
+  const Result r = Gw("sweep --preset tiny --no-plots --resume --out " + dir.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("'resume'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("param_id 9999"), std::string::npos) << r.out;
+}
+
 TEST_F(SweepTest, WhatTheFiguresNeedIsCheckedBeforeTheFirstRun) {
   const std::string dir = Dir("no_python");
   const Result r = hexswarm::testing::RunCommand("HEXSWARM_PYTHON=/nonexistent/python3 " +

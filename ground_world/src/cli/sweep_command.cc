@@ -1,5 +1,6 @@
 #include "sweep_command.h"
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -10,6 +11,8 @@
 
 namespace hexswarm::cli {
 namespace {
+
+namespace fs = std::filesystem;
 
 struct SweepCommandOptions {
   std::string preset = "quick";
@@ -38,6 +41,11 @@ int PrintPlan(const sweep::SweepPlan& plan, int index, int count) {
   return ExitCode::kOk;
 }
 
+// Bounds checked before anything is allocated (a shard count of 2^31 once
+// allocated a load per shard; --jobs 100000 failed to start its threads).
+constexpr int kMaxShards = 4096;
+constexpr int kMaxJobs = 256;
+
 void ParseShard(const std::string& text, int* index, int* count) {
   const auto slash = text.find('/');
   try {
@@ -51,8 +59,9 @@ void ParseShard(const std::string& text, int* index, int* count) {
   } catch (const std::exception&) {
     throw ConfigError("shard", "'" + text + "'", "i/N with 1 <= i <= N");
   }
-  if (*count < 1 || *index < 1 || *index > *count) {
-    throw ConfigError("shard", "'" + text + "'", "i/N with 1 <= i <= N");
+  if (*count < 1 || *count > kMaxShards || *index < 1 || *index > *count) {
+    throw ConfigError("shard", "'" + text + "'",
+                      "i/N with 1 <= i <= N <= " + std::to_string(kMaxShards));
   }
 }
 
@@ -64,7 +73,13 @@ int RunSweepCommand(const SweepCommandOptions& o, const StopToken& stop) {
   options.resume = o.resume;
   options.progress = !o.quiet;
   ParseShard(o.shard, &options.shard_index, &options.shard_count);
-  if (o.jobs < 0) throw ConfigError("jobs", std::to_string(o.jobs), "0 (every core) or more");
+  if (o.jobs < 0 || o.jobs > kMaxJobs) {
+    throw ConfigError("jobs", std::to_string(o.jobs),
+                      "0 (every core) to " + std::to_string(kMaxJobs));
+  }
+  if (std::error_code ec; fs::exists(options.out_dir, ec) && !fs::is_directory(options.out_dir, ec)) {
+    throw ConfigError("out", "'" + options.out_dir + "'", "a directory, new or existing");
+  }
   if (o.plan) return PrintPlan(plan, options.shard_index, options.shard_count);
   // The figures come after every run: what they need is checked before the first.
   if (!o.no_plots && options.shard_count == 1) {

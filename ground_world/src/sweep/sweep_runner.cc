@@ -200,8 +200,25 @@ class Session {
   AppendFile failures_;
 };
 
-std::vector<RunRow> PreviousRows(const SweepOptions& options, const std::string& preset,
+// A resumed row must be a run of this plan: its cell and parameter set are
+// indices used as they are (param_id 9999 once read past the table).
+void CheckRow(const SweepPlan& plan, const RunRow& row, const std::string& source) {
+  const auto refuse = [&](const std::string& key, int value, int size) {
+    throw ConfigError("resume", source + ": run " + row.key + " has " + key + " " +
+                                    std::to_string(value),
+                      "rows of this preset's plan (" + key + " 0 to " +
+                          std::to_string(size - 1) + ")");
+  };
+  if (row.run.cell < 0 || row.run.cell >= plan.num_cells()) {
+    refuse("cell_id", row.run.cell, plan.num_cells());
+  }
+  const int sets = static_cast<int>(plan.param_sets(row.run.cell).size());
+  if (row.run.param_id < 0 || row.run.param_id >= sets) refuse("param_id", row.run.param_id, sets);
+}
+
+std::vector<RunRow> PreviousRows(const SweepOptions& options, const SweepPlan& plan,
                                  std::ostream* log) {
+  const std::string& preset = plan.preset().name;
   const std::string partial = (fs::path(options.out_dir) / kPartialCsv).string();
   const std::string complete = (fs::path(options.out_dir) / kRunsCsv).string();
   if (!options.resume) {
@@ -229,6 +246,7 @@ std::vector<RunRow> PreviousRows(const SweepOptions& options, const std::string&
   }
   int bad = 0;
   std::vector<RunRow> rows = LoadRows(source, &bad);
+  for (const RunRow& r : rows) CheckRow(plan, r, source);
   std::set<std::string> seen;
   std::vector<RunRow> unique;
   for (RunRow& r : rows) {
@@ -246,7 +264,7 @@ SweepOutcome RunSweep(const SweepPlan& plan, const SweepOptions& options,
                       const std::atomic<bool>* stop, std::ostream* log) {
   fs::create_directories(options.out_dir);
   const std::vector<int> cells = plan.ShardCells(options.shard_index, options.shard_count);
-  Session session(plan, options, stop, PreviousRows(options, plan.preset().name, log));
+  Session session(plan, options, stop, PreviousRows(options, plan, log));
   WriteManifest(options.out_dir,
                 {plan.preset().name, options.shard_index, options.shard_count});
   const auto [total, already] = session.Schedule(cells);
