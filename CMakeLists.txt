@@ -12,6 +12,7 @@ option(HEXSWARM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(HEXSWARM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 include(cmake/HexswarmWarnings.cmake)
+include(cmake/HexswarmSanitize.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
