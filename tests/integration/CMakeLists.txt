@@ -7,6 +7,11 @@ target_link_libraries(hexswarm_integration_tests PRIVATE
   hexswarm::sim hexswarm::scenario GTest::gtest_main hexswarm::warnings)
 gtest_discover_tests(hexswarm_integration_tests PROPERTIES LABELS integration)
 
+add_executable(hexswarm_random_maps_tests random_maps_test.cc)
+target_link_libraries(hexswarm_random_maps_tests PRIVATE
+  hexswarm::sim hexswarm::scenario GTest::gtest_main hexswarm::warnings)
+gtest_discover_tests(hexswarm_random_maps_tests PROPERTIES LABELS integration)
+
 add_executable(hexswarm_cli_tests cli_test.cc)
 target_include_directories(hexswarm_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(hexswarm_cli_tests PRIVATE

@@ -32,14 +32,15 @@ class Coverage : public ::testing::TestWithParam<Algorithm> {
   }
 };
 
-// Plain RNN (qrnn, qrnn-src, hrnn-src) has the deadlock of the paper's
-// Fig. 4: two drones with the same view of the world can turn back and forth
-// for ever. whrnn-src's timestamp mechanism removes it, and PSO has no such
-// coupling. So whrnn-src and pso must finish every map; the plain RNN
-// variants must finish at least 50 of 60, and every map they do not finish
-// must end in exactly that deadlock (a two-step cycle), never anything else.
-bool HasDeadlockProtection(Algorithm a) {
-  return a == Algorithm::kWhrnnSrc || a == Algorithm::kPso;
+// Every RNN variant has the timestamp mechanism by default, and PSO has no
+// coupling of the paper's Fig. 4, so every algorithm must finish every map.
+// With the paper's literal rule (decision_delay=false, an ablation) the plain
+// RNN variants (qrnn, qrnn-src, hrnn-src) can deadlock: two drones with the
+// same view of the world turn back and forth for ever. They must still finish
+// at least 50 of 60 maps, and every map they do not finish must end in exactly
+// that deadlock (a two-step cycle), never anything else.
+bool IsPlainRnn(Algorithm a) {
+  return a == Algorithm::kQrnn || a == Algorithm::kQrnnSrc || a == Algorithm::kHrnnSrc;
 }
 
 // The algorithm's row in the table: the stream of its own random maps.
@@ -49,24 +50,44 @@ std::uint64_t RowOf(Algorithm a) {
                                     table.rows().begin());
 }
 
+// Map i of the algorithm's own stream of random maps.
+Scenario RandomMap(Scenario s, Rng& rng, int i) {
+  s.grid.width = 6 + static_cast<int>(rng.UniformInt(25));
+  s.grid.height = 6 + static_cast<int>(rng.UniformInt(25));
+  s.grid.subarea = std::vector<int>{3, 4, 5, 8}[rng.UniformInt(4)];
+  if (i % 5 == 4) s.grid.kind = s.grid.kind == GridKind::kHex ? GridKind::kSquare : GridKind::kHex;
+  s.obstacles = std::vector<double>{0.0, 0.1, 0.2, 0.3}[rng.UniformInt(4)];
+  s.drones = 1 + static_cast<int>(rng.UniformInt(30));
+  s.agent.radius = std::vector<double>{0.0, 3.0, 5.0, 10.0}[rng.UniformInt(4)];
+  s.agent.relay = rng.UniformInt(2) == 1;
+  s.mtbf = i % 7 == 3 ? 3.0 : 0.0;
+  s.seed = 100 + static_cast<std::uint64_t>(i);
+  return s;
+}
+
+std::string Describe(const Scenario& s, int i) {
+  std::string what = "map " + std::to_string(i) + ":";
+  for (const auto& [k, v] : DescribeScenario(s)) what += " " + k + "=" + v;
+  return what;
+}
+
 TEST_P(Coverage, FiftyRandomMaps) {
   Rng rng(2024, RowOf(GetParam()));
-  const int maps = HasDeadlockProtection(GetParam()) ? 50 : 60;
+  for (int i = 0; i < 50; ++i) {
+    const Scenario s = RandomMap(Base(), rng, i);
+    Simulation sim(s);
+    ExpectFinished(sim.Run(), Describe(s, i));
+  }
+}
+
+TEST_P(Coverage, LiteralRuleFailsOnlyByDeadlock) {
+  if (!IsPlainRnn(GetParam())) GTEST_SKIP() << "not a plain RNN variant";
+  Rng rng(2024, RowOf(GetParam()));
   int finished = 0;
-  for (int i = 0; i < maps; ++i) {
-    Scenario s = Base();
-    s.grid.width = 6 + static_cast<int>(rng.UniformInt(25));
-    s.grid.height = 6 + static_cast<int>(rng.UniformInt(25));
-    s.grid.subarea = std::vector<int>{3, 4, 5, 8}[rng.UniformInt(4)];
-    if (i % 5 == 4) s.grid.kind = s.grid.kind == GridKind::kHex ? GridKind::kSquare : GridKind::kHex;
-    s.obstacles = std::vector<double>{0.0, 0.1, 0.2, 0.3}[rng.UniformInt(4)];
-    s.drones = 1 + static_cast<int>(rng.UniformInt(30));
-    s.agent.radius = std::vector<double>{0.0, 3.0, 5.0, 10.0}[rng.UniformInt(4)];
-    s.agent.relay = rng.UniformInt(2) == 1;
-    s.mtbf = i % 7 == 3 ? 3.0 : 0.0;
-    s.seed = 100 + static_cast<std::uint64_t>(i);
-    std::string what = "map " + std::to_string(i) + ":";
-    for (const auto& [k, v] : DescribeScenario(s)) what += " " + k + "=" + v;
+  for (int i = 0; i < 60; ++i) {
+    Scenario s = RandomMap(Base(), rng, i);
+    s.agent.decision_delay = false;
+    const std::string what = Describe(s, i);
     Simulation sim(s);
     std::vector<std::vector<CellIndex>> last;  // positions of the last 4 steps
     while (sim.StepOnce()) {
@@ -74,9 +95,7 @@ TEST_P(Coverage, FiftyRandomMaps) {
       if (last.size() > 4) last.erase(last.begin());
     }
     const RunMetrics m = sim.Metrics();
-    if (HasDeadlockProtection(GetParam())) {
-      ExpectFinished(m, what);
-    } else if (!m.finished) {
+    if (!m.finished) {
       ASSERT_EQ(last.size(), 4u) << what;
       EXPECT_EQ(last[0], last[2]) << what << ": stuck, but not in a 2-cycle";
       EXPECT_EQ(last[1], last[3]) << what << ": stuck, but not in a 2-cycle";

@@ -26,20 +26,22 @@ std::unique_ptr<Coordinator> MakeRnn(const CoordinatorContext& c) {
 
 // map_sharing, silent_while_exploring, weighted, endgame_bidding, decision_delay.
 // qrnn shares maps and intents, but only in the moving state; the -src variants
-// add short-range sharing while exploring (the paper's SRC).
+// add short-range sharing while exploring (the paper's SRC). Every RNN variant
+// has the timestamp mechanism (decision_delay) by default, so that no run
+// deadlocks; decision_delay=false is the paper's literal rule (an ablation).
 const AlgorithmSpec kPsoSpec{
     "pso", "frontier PSO baseline (after Wang et al. 2011)", GridKind::kSquare,
     {true, false, false, false, false}, {true, false, false}, 3.0, false, &MakePso};
 const AlgorithmSpec kQrnnSpec{
     "qrnn", "reverse nearest neighbour, square subareas, talks only when moving",
-    GridKind::kSquare, {true, true, false, false, false}, {false, true, false}, 1.0, false,
+    GridKind::kSquare, {true, true, false, false, true}, {false, true, false}, 1.0, false,
     &MakeRnn};
 const AlgorithmSpec kQrnnSrcSpec{
     "qrnn-src", "qrnn with short-range communication while exploring", GridKind::kSquare,
-    {true, false, false, false, false}, {true, true, false}, 1.0, true, &MakeRnn};
+    {true, false, false, false, true}, {true, true, false}, 1.0, true, &MakeRnn};
 const AlgorithmSpec kHrnnSrcSpec{
     "hrnn-src", "qrnn-src on a hexagonal grid and subareas", GridKind::kHex,
-    {true, false, false, false, false}, {true, true, false}, 1.0, true, &MakeRnn};
+    {true, false, false, false, true}, {true, true, false}, 1.0, true, &MakeRnn};
 const AlgorithmSpec kWhrnnSrcSpec{
     "whrnn-src", "hrnn-src weighted by unexplored share, timestamps and end-game bidding",
     GridKind::kHex, {true, false, true, true, true}, {true, true, true}, 1.0, false, &MakeRnn};
