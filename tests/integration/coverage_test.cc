@@ -159,6 +159,44 @@ TEST_P(Coverage, RegionsWalledAgainstTheEdge) {
   ExpectFinished(sim.Run(), "walled regions");
 }
 
+// Regression cases. With the literal rule qrnn-src deadlocked here, 1 cell
+// unvisited at the step limit (1,173 steps).
+TEST(CoverageRegression, QrnnSrcOnA37By53MapWith61Drones) {
+  Scenario s;
+  s.agent.algorithm = Algorithm::kQrnnSrc;
+  ApplyAlgorithmDefaults(&s.agent);
+  s.grid.kind = DefaultGrid(s.agent.algorithm);
+  s.grid.width = 37;
+  s.grid.height = 53;
+  s.drones = 61;
+  s.obstacles = 0.27;
+  s.seed = 2;
+  Simulation sim(s);
+  const RunMetrics m = sim.Run();
+  EXPECT_TRUE(m.finished) << m.unvisited_cells << " unvisited after " << m.steps << " steps";
+}
+
+// qrnn drones hear nothing while they explore, so their maps stay stale and
+// the swarm covers the map nearly as drones alone: here it needs 3,889
+// steps, more than the 50 x free cells / drones = 3,844 that the step limit
+// used to be (2 cells of a subarea's pocket, reachable only through the
+// subarea above, were left). The limit is at least 5 x free cells now.
+TEST(CoverageRegression, QrnnNeedsMoreThanTheSharedStepBudget) {
+  Scenario s;
+  s.agent.algorithm = Algorithm::kQrnn;
+  ApplyAlgorithmDefaults(&s.agent);
+  s.grid.kind = DefaultGrid(s.agent.algorithm);
+  s.grid.width = 70;
+  s.grid.height = 100;
+  s.drones = 61;
+  s.obstacles = 0.33;
+  s.seed = 41;
+  Simulation sim(s);
+  const RunMetrics m = sim.Run();
+  EXPECT_GT(m.steps, 50 * m.free_cells / s.drones);
+  EXPECT_TRUE(m.finished) << m.unvisited_cells << " unvisited after " << m.steps << " steps";
+}
+
 INSTANTIATE_TEST_SUITE_P(AllAlgorithms, Coverage,
                          ::testing::Values(Algorithm::kPso, Algorithm::kQrnn,
                                            Algorithm::kQrnnSrc, Algorithm::kHrnnSrc,

@@ -18,10 +18,11 @@ struct Scenario {
   std::uint64_t seed = 1;
   double mtbf = 0.0;        // mean steps between link failures; 0: never
   double mttr = 1.0;        // mean steps to repair a failed link, >= 1
-  int max_steps = 0;        // 0: 50 x free cells / drones (at least 100)
+  int max_steps = 0;        // 0: DefaultMaxSteps
 };
 
-// The step limit a scenario gets when max_steps is 0.
+// The step limit a scenario gets when max_steps is 0: 50 x free cells /
+// drones, at least 5 x free cells and at least 100.
 int DefaultMaxSteps(int free_cells, int drones);
 
 }  // namespace hexswarm
