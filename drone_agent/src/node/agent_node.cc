@@ -36,7 +36,6 @@ AgentNode::AgentNode(const Grid& grid, const AgentParams& params, DroneId id, in
       zones_(grid, params.radius),
       agent_(grid, params, id, num_drones, seed),
       id_(id),
-      num_cells_(grid.num_cells()),
       transport_(transport),
       link_(link),
       options_(options),

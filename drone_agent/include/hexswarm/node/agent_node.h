@@ -87,7 +87,6 @@ class AgentNode {
   ZoneMap zones_;
   DroneAgent agent_;
   DroneId id_;
-  int num_cells_;
   SwarmTransport* transport_;
   AgentWorldLink* link_;
   AgentNodeOptions options_;
