@@ -39,10 +39,6 @@ class Coverage : public ::testing::TestWithParam<Algorithm> {
 // same view of the world turn back and forth for ever. They must still finish
 // at least 50 of 60 maps, and every map they do not finish must end in exactly
 // that deadlock (a two-step cycle), never anything else.
-bool IsPlainRnn(Algorithm a) {
-  return a == Algorithm::kQrnn || a == Algorithm::kQrnnSrc || a == Algorithm::kHrnnSrc;
-}
-
 // The algorithm's row in the table: the stream of its own random maps.
 std::uint64_t RowOf(Algorithm a) {
   const AlgorithmTable& table = BuiltinAlgorithms();
@@ -80,8 +76,10 @@ TEST_P(Coverage, FiftyRandomMaps) {
   }
 }
 
-TEST_P(Coverage, LiteralRuleFailsOnlyByDeadlock) {
-  if (!IsPlainRnn(GetParam())) GTEST_SKIP() << "not a plain RNN variant";
+// The plain RNN variants with the literal rule (the ablation switch).
+class LiteralRule : public Coverage {};
+
+TEST_P(LiteralRule, FailsOnlyByDeadlock) {
   Rng rng(2024, RowOf(GetParam()));
   int finished = 0;
   for (int i = 0; i < 60; ++i) {
@@ -196,6 +194,15 @@ TEST(CoverageRegression, QrnnNeedsMoreThanTheSharedStepBudget) {
   EXPECT_GT(m.steps, 50 * m.free_cells / s.drones);
   EXPECT_TRUE(m.finished) << m.unvisited_cells << " unvisited after " << m.steps << " steps";
 }
+
+INSTANTIATE_TEST_SUITE_P(PlainRnn, LiteralRule,
+                         ::testing::Values(Algorithm::kQrnn, Algorithm::kQrnnSrc,
+                                           Algorithm::kHrnnSrc),
+                         [](const auto& param_info) {
+                           std::string n = ToString(param_info.param);
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
 
 INSTANTIATE_TEST_SUITE_P(AllAlgorithms, Coverage,
                          ::testing::Values(Algorithm::kPso, Algorithm::kQrnn,

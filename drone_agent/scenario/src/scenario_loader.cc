@@ -130,7 +130,7 @@ void ApplyOverrides(YAML::Node* root, const Overrides& overrides) {
   }
 }
 
-Scenario Build(const YAML::Node& root, const AlgorithmTable& algorithms) {
+void CheckTopKeys(const YAML::Node& root) {
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
     if (!TopKeys().count(key)) {
@@ -139,86 +139,98 @@ Scenario Build(const YAML::Node& root, const AlgorithmTable& algorithms) {
       throw ConfigError(key, Show(kv.second), "no such key; known keys: " + all);
     }
   }
+}
+
+// The grid, the world and the run: grid, size, subareas, drones, obstacles,
+// failures, seed and step limit.
+void ReadWorldKeys(const YAML::Node& root, Scenario* s) {
+  s->grid.kind = DefaultGrid(s->agent.algorithm);
+  if (const auto n = root["grid"]) {
+    const auto g = As<std::string>(n, "grid", "square or hex");
+    if (g == "square") {
+      s->grid.kind = GridKind::kSquare;
+    } else if (g == "hex") {
+      s->grid.kind = GridKind::kHex;
+    } else {
+      throw ConfigError("grid", Show(n), "square or hex");
+    }
+  }
+  if (const auto n = root["width"]) s->grid.width = Int(n, "width", 1, kMaxGridSide);
+  if (const auto n = root["height"]) s->grid.height = Int(n, "height", 1, kMaxGridSide);
+  CheckGridCells(s->grid.width, s->grid.height);
+  if (const auto n = root["subarea"]) s->grid.subarea = Subarea(n);
+  if (const auto n = root["drones"]) s->drones = Int(n, "drones", 1, kMaxDrones);
+  if (const auto n = root["obstacles"]) {
+    s->obstacles = Real(n, "obstacles", 0.0, 1.0, true, "a fraction in [0, 1)");
+  }
+  if (const auto n = root["mtbf"]) s->mtbf = NonNegative(n, "mtbf", kMaxSteps);
+  if (const auto n = root["mttr"]) {
+    s->mttr = Real(n, "mttr", 1.0, kMaxSteps, false, "a number of steps from 1 to 1e9");
+  }
+  if (const auto n = root["seed"]) {
+    s->seed = As<std::uint64_t>(n, "seed", "an integer from 0 to 2^64-1");
+  }
+  if (const auto n = root["max_steps"]) {
+    s->max_steps = Int(n, "max_steps", 0, static_cast<long long>(kMaxSteps));
+  }
+}
+
+// What each drone does: its radius, weights and switches.
+void ReadAgentKeys(const YAML::Node& root, AgentParams* a) {
+  if (const auto n = root["radius"]) a->radius = NonNegative(n, "radius", kMaxRadius);
+  if (const auto n = root["relay"]) a->relay = Bool(n, "relay");
+  if (const auto n = root["alpha"]) a->alpha = NonNegative(n, "alpha", kMaxWeight);
+  if (const auto n = root["beta"]) a->beta = NonNegative(n, "beta", kMaxWeight);
+  if (const auto n = root["endgame_factor"]) {
+    a->endgame_factor = NonNegative(n, "endgame_factor", kMaxWeight);
+  }
+  if (const auto n = root["map_sharing"]) a->map_sharing = Bool(n, "map_sharing");
+  if (const auto n = root["silent_while_exploring"]) {
+    a->silent_while_exploring = Bool(n, "silent_while_exploring");
+  }
+  if (const auto n = root["weighted"]) a->weighted = Bool(n, "weighted");
+  if (const auto n = root["endgame_bidding"]) a->endgame_bidding = Bool(n, "endgame_bidding");
+  if (const auto n = root["decision_delay"]) a->decision_delay = Bool(n, "decision_delay");
+}
+
+// pso: the PSO constants.
+void ReadPsoKeys(const YAML::Node& pso, PsoParams* p) {
+  if (!pso.IsMap()) throw ConfigError("pso", Show(pso), "a mapping of PSO constants");
+  for (const auto& kv : pso) {
+    const std::string key = kv.first.Scalar();
+    if (!PsoKeys().count(key)) {
+      throw ConfigError("pso." + key, Show(kv.second),
+                        "no such key; known: inertia, cognitive, social, "
+                        "max_speed, cone_degrees");
+    }
+  }
+  if (const auto n = pso["inertia"]) p->inertia = NonNegative(n, "pso.inertia", kMaxPsoConstant);
+  if (const auto n = pso["cognitive"]) p->cognitive = NonNegative(n, "pso.cognitive", kMaxPsoConstant);
+  if (const auto n = pso["social"]) p->social = NonNegative(n, "pso.social", kMaxPsoConstant);
+  if (const auto n = pso["max_speed"]) {
+    const std::string allowed = "a number > 0, at most " + Num(kMaxRadius);
+    p->max_speed = Real(n, "pso.max_speed", 0.0, kMaxRadius, false, allowed);
+    if (p->max_speed == 0.0) throw ConfigError("pso.max_speed", Show(n), allowed);
+  }
+  if (const auto n = pso["cone_degrees"]) {
+    p->cone_degrees = Real(n, "pso.cone_degrees", 0.0, 180.0, false, "an angle in (0, 180]");
+    if (p->cone_degrees == 0.0) {
+      throw ConfigError("pso.cone_degrees", Show(n), "an angle in (0, 180]");
+    }
+  }
+}
+
+Scenario Build(const YAML::Node& root, const AlgorithmTable& algorithms) {
+  CheckTopKeys(root);
   Scenario s;
   if (root["algorithm"]) {
     s.agent.algorithm =
         algorithms.Find(As<std::string>(root["algorithm"], "algorithm", algorithms.Names()));
   }
   ApplyAlgorithmDefaults(&s.agent);
-  s.grid.kind = DefaultGrid(s.agent.algorithm);
-  if (const auto n = root["grid"]) {
-    const auto g = As<std::string>(n, "grid", "square or hex");
-    if (g == "square") {
-      s.grid.kind = GridKind::kSquare;
-    } else if (g == "hex") {
-      s.grid.kind = GridKind::kHex;
-    } else {
-      throw ConfigError("grid", Show(n), "square or hex");
-    }
-  }
-  if (const auto n = root["width"]) s.grid.width = Int(n, "width", 1, kMaxGridSide);
-  if (const auto n = root["height"]) s.grid.height = Int(n, "height", 1, kMaxGridSide);
-  CheckGridCells(s.grid.width, s.grid.height);
-  if (const auto n = root["subarea"]) s.grid.subarea = Subarea(n);
-  if (const auto n = root["drones"]) s.drones = Int(n, "drones", 1, kMaxDrones);
-  if (const auto n = root["obstacles"]) {
-    s.obstacles = Real(n, "obstacles", 0.0, 1.0, true, "a fraction in [0, 1)");
-  }
-  if (const auto n = root["radius"]) s.agent.radius = NonNegative(n, "radius", kMaxRadius);
-  if (const auto n = root["relay"]) s.agent.relay = Bool(n, "relay");
-  if (const auto n = root["alpha"]) s.agent.alpha = NonNegative(n, "alpha", kMaxWeight);
-  if (const auto n = root["beta"]) s.agent.beta = NonNegative(n, "beta", kMaxWeight);
-  if (const auto n = root["mtbf"]) s.mtbf = NonNegative(n, "mtbf", kMaxSteps);
-  if (const auto n = root["mttr"]) {
-    s.mttr = Real(n, "mttr", 1.0, kMaxSteps, false, "a number of steps from 1 to 1e9");
-  }
-  if (const auto n = root["seed"]) {
-    s.seed = As<std::uint64_t>(n, "seed", "an integer from 0 to 2^64-1");
-  }
-  if (const auto n = root["max_steps"]) {
-    s.max_steps = Int(n, "max_steps", 0, static_cast<long long>(kMaxSteps));
-  }
-  if (const auto n = root["endgame_factor"]) {
-    s.agent.endgame_factor = NonNegative(n, "endgame_factor", kMaxWeight);
-  }
-  if (const auto n = root["map_sharing"]) s.agent.map_sharing = Bool(n, "map_sharing");
-  if (const auto n = root["silent_while_exploring"]) {
-    s.agent.silent_while_exploring = Bool(n, "silent_while_exploring");
-  }
-  if (const auto n = root["weighted"]) s.agent.weighted = Bool(n, "weighted");
-  if (const auto n = root["endgame_bidding"]) {
-    s.agent.endgame_bidding = Bool(n, "endgame_bidding");
-  }
-  if (const auto n = root["decision_delay"]) {
-    s.agent.decision_delay = Bool(n, "decision_delay");
-  }
-  if (const auto pso = root["pso"]) {
-    if (!pso.IsMap()) throw ConfigError("pso", Show(pso), "a mapping of PSO constants");
-    for (const auto& kv : pso) {
-      const std::string key = kv.first.Scalar();
-      if (!PsoKeys().count(key)) {
-        throw ConfigError("pso." + key, Show(kv.second),
-                          "no such key; known: inertia, cognitive, social, "
-                          "max_speed, cone_degrees");
-      }
-    }
-    auto& p = s.agent.pso;
-    if (const auto n = pso["inertia"]) p.inertia = NonNegative(n, "pso.inertia", kMaxPsoConstant);
-    if (const auto n = pso["cognitive"]) p.cognitive = NonNegative(n, "pso.cognitive", kMaxPsoConstant);
-    if (const auto n = pso["social"]) p.social = NonNegative(n, "pso.social", kMaxPsoConstant);
-    if (const auto n = pso["max_speed"]) {
-      const std::string allowed = "a number > 0, at most " + Num(kMaxRadius);
-      p.max_speed = Real(n, "pso.max_speed", 0.0, kMaxRadius, false, allowed);
-      if (p.max_speed == 0.0) throw ConfigError("pso.max_speed", Show(n), allowed);
-    }
-    if (const auto n = pso["cone_degrees"]) {
-      p.cone_degrees = Real(n, "pso.cone_degrees", 0.0, 180.0, false,
-                            "an angle in (0, 180]");
-      if (p.cone_degrees == 0.0) {
-        throw ConfigError("pso.cone_degrees", Show(n), "an angle in (0, 180]");
-      }
-    }
-  }
+  ReadWorldKeys(root, &s);
+  ReadAgentKeys(root, &s.agent);
+  if (const auto pso = root["pso"]) ReadPsoKeys(pso, &s.agent.pso);
   return s;
 }
 

@@ -87,40 +87,22 @@ bool RnnCoordinator::OutBid(const CoordinationInput& in, CellIndex c) const {
   return it->bid < mine || (it->bid == mine && it->owner < in.self);
 }
 
-Decision RnnCoordinator::Decide(const CoordinationInput& in) {
-  ComputePenalties(in);
-  Decision out;
-  out.next = in.position;
-  PathPlanner& planner = *in.planner;
-  const DroneMap& map = *in.map;
-
-  // Open cells left as far as we know: per subarea, ours or fewer if reported.
-  double known_open = 0;
-  for (int w : reported_open_) known_open += w;
-  const bool endgame =
-      params_.endgame_bidding && known_open <= params_.endgame_factor * num_drones_;
-  if (endgame) CollectClaims(in);
-
+RnnCoordinator::OwnBound RnnCoordinator::PrepareLowerBounds(const DroneMap& map,
+                                                            const Eigen::Vector2d& here) {
   // Lower bounds for the early exit: a cell of subarea j is at least lb_j
   // away in a straight line (so g >= lb_j and h >= lb_j), hence it costs at
   // least max(g, lb_j) + lb_j + penalty_j. Subareas with nothing open are
   // left out.
-  const Eigen::Vector2d here = grid_->Centre(in.position);
   const double inf = std::numeric_limits<double>::infinity();
   near_.clear();
   far_.clear();
-  bool own_open = false;
-  double own_lb = 0, own_lb_plus_penalty = 0;
+  OwnBound own;
   for (SubareaId j = 0; j < grid_->num_subareas(); ++j) {
     if (map.OpenCells(j) == 0) continue;
     const double lb = std::max(
         0.0, (grid_->SubareaCentre(j) - here).norm() - grid_->SubareaRadius(j));
     const double lb_plus_penalty = lb + penalty_[j];
-    if (j == target_) {
-      own_open = true;
-      own_lb = lb;
-      own_lb_plus_penalty = lb_plus_penalty;
-    }
+    if (j == target_) own = {true, lb, lb_plus_penalty};
     const auto k = static_cast<std::size_t>(std::ceil(lb));
     if (k >= near_.size()) {
       near_.resize(k + 1, inf);
@@ -131,65 +113,91 @@ Decision RnnCoordinator::Decide(const CoordinationInput& in) {
   }
   for (std::size_t k = 1; k < near_.size(); ++k) near_[k] = std::min(near_[k], near_[k - 1]);
   for (std::size_t k = far_.size(); k-- > 1;) far_[k - 1] = std::min(far_[k - 1], far_[k]);
+  return own;
+}
+
+double RnnCoordinator::CheapestPossible(int g, bool own_only, const OwnBound& own) const {
   // min over the subareas of max(g, lb_j) + (lb_j + penalty_j): those with
   // lb_j <= g (ceil(lb_j) <= g, g being whole) give g + their least
   // lb_j + penalty_j (rounding is monotonic, so the least sum is the sum with
   // the least term), those with lb_j > g (ceil(lb_j) >= g + 1) their own.
-  const auto cheapest_possible = [&](int g, bool own_only) {
-    if (own_only) {
-      return own_open ? std::max<double>(g, own_lb) + own_lb_plus_penalty : inf;
-    }
-    double m = inf;
-    if (near_.empty()) return m;
-    const auto k = static_cast<std::size_t>(g);
-    const double near = near_[std::min(k, near_.size() - 1)];
-    if (near < inf) m = g + near;
-    if (k + 1 < far_.size()) m = std::min(m, far_[k + 1]);
-    return m;
-  };
-  double best = inf;
-  CellIndex best_cell = kNoCell;
-  double best_own = inf;  // best cell of the current target (for the delay)
-  CellIndex best_own_cell = kNoCell;
-  const bool delay = params_.decision_delay && target_ != kNoSubarea &&
-                     map.OpenCells(target_) > 0;
+  const double inf = std::numeric_limits<double>::infinity();
+  if (own_only) return own.open ? std::max<double>(g, own.lb) + own.lb_plus_penalty : inf;
+  double m = inf;
+  if (near_.empty()) return m;
+  const auto k = static_cast<std::size_t>(g);
+  const double near = near_[std::min(k, near_.size() - 1)];
+  if (near < inf) m = g + near;
+  if (k + 1 < far_.size()) m = std::min(m, far_[k + 1]);
+  return m;
+}
+
+RnnCoordinator::Search RnnCoordinator::FindBest(const CoordinationInput& in, const OwnBound& own,
+                                                bool endgame, bool delay) {
+  const DroneMap& map = *in.map;
+  const Eigen::Vector2d here = grid_->Centre(in.position);
+  const double inf = std::numeric_limits<double>::infinity();
+  Search found{inf, kNoCell, inf, kNoCell};
   int level = -1;
-  planner.Bfs(map, in.position, [&](CellIndex c, int g) {
+  in.planner->Bfs(map, in.position, [&](CellIndex c, int g) {
     if (g != level) {  // a new BFS level: can anything farther still win?
       level = g;
-      if (cheapest_possible(g, false) >= best &&
-          (!delay || cheapest_possible(g, true) >= best_own)) {
+      if (CheapestPossible(g, false, own) >= found.best &&
+          (!delay || CheapestPossible(g, true, own) >= found.best_own)) {
         return false;
       }
     }
     if (!map.Open(c) || (endgame && OutBid(in, c))) return true;
     const SubareaId s = grid_->SubareaOf(c);
     const double cost = g + (grid_->Centre(c) - here).norm() + penalty_[s];
-    if (cost < best) {
-      best = cost;
-      best_cell = c;
+    if (cost < found.best) {
+      found.best = cost;
+      found.best_cell = c;
     }
-    if (s == target_ && cost < best_own) {
-      best_own = cost;
-      best_own_cell = c;
+    if (s == target_ && cost < found.best_own) {
+      found.best_own = cost;
+      found.best_own_cell = c;
     }
     return true;
   });
-  if (best_cell == kNoCell) return out;  // nothing left that we can reach
+  return found;
+}
 
-  const SubareaId best_sub = grid_->SubareaOf(best_cell);
-  CellIndex goal = best_cell;
-  if (delay && best_sub != target_ && best_own_cell != kNoCell) {
+CellIndex RnnCoordinator::Commit(const Search& found, bool delay, Step step) {
+  const SubareaId best_sub = grid_->SubareaOf(found.best_cell);
+  if (delay && best_sub != target_ && found.best_own_cell != kNoCell) {
     if (pending_ == best_sub) {
-      SetTarget(best_sub, in.step);  // still the best one iteration later
-    } else {
-      pending_ = best_sub;  // decide next iteration; keep going meanwhile
-      goal = best_own_cell;
+      SetTarget(best_sub, step);  // still the best one iteration later
+      return found.best_cell;
     }
-  } else {
-    SetTarget(best_sub, in.step);
+    pending_ = best_sub;  // decide next iteration; keep going meanwhile
+    return found.best_own_cell;
   }
-  out.next = planner.FirstStepTo(goal);
+  SetTarget(best_sub, step);
+  return found.best_cell;
+}
+
+Decision RnnCoordinator::Decide(const CoordinationInput& in) {
+  ComputePenalties(in);
+  Decision out;
+  out.next = in.position;
+  const DroneMap& map = *in.map;
+
+  // Open cells left as far as we know: per subarea, ours or fewer if reported.
+  double known_open = 0;
+  for (int w : reported_open_) known_open += w;
+  const bool endgame =
+      params_.endgame_bidding && known_open <= params_.endgame_factor * num_drones_;
+  if (endgame) CollectClaims(in);
+
+  const OwnBound own = PrepareLowerBounds(map, grid_->Centre(in.position));
+  const bool delay = params_.decision_delay && target_ != kNoSubarea &&
+                     map.OpenCells(target_) > 0;
+  const Search found = FindBest(in, own, endgame, delay);
+  if (found.best_cell == kNoCell) return out;  // nothing left that we can reach
+
+  const CellIndex goal = Commit(found, delay, in.step);
+  out.next = in.planner->FirstStepTo(goal);
   out.target_subarea = target_;
   out.target_cell = goal;
   return out;

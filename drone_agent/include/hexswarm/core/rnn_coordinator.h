@@ -54,6 +54,31 @@ class RnnCoordinator final : public Coordinator {
   bool OutBid(const CoordinationInput& in, CellIndex c) const;
   void SetTarget(SubareaId s, Step step);
 
+  // The current target's own lower bound (the decision delay's search).
+  struct OwnBound {
+    bool open = false;
+    double lb = 0;
+    double lb_plus_penalty = 0;
+  };
+  // The best open cell overall and the best of the current target.
+  struct Search {
+    double best = 0;
+    CellIndex best_cell = kNoCell;
+    double best_own = 0;
+    CellIndex best_own_cell = kNoCell;
+  };
+  // Fills near_ and far_ from the subareas with open cells, as seen from
+  // `here`; returns the current target's bound.
+  OwnBound PrepareLowerBounds(const DroneMap& map, const Eigen::Vector2d& here);
+  // The least cost any open cell at BFS level g (or farther) can have; of
+  // the current target only if own_only.
+  double CheapestPossible(int g, bool own_only, const OwnBound& own) const;
+  // The BFS from the drone's cell with the early exit.
+  Search FindBest(const CoordinationInput& in, const OwnBound& own, bool endgame, bool delay);
+  // The goal cell: the best cell, or, under the decision delay, the target's
+  // best while a better subarea waits one iteration to be confirmed.
+  CellIndex Commit(const Search& found, bool delay, Step step);
+
   const Grid* grid_;
   AgentParams params_;
   int num_drones_;
