@@ -28,7 +28,7 @@ constexpr Flag kFlags[] = {
     {"--mtbf", "mtbf", "FLOAT", "mean steps between link failures (0: none)"},
     {"--mttr", "mttr", "FLOAT", "mean steps to repair a link (>= 1)"},
     {"--seed", "seed", "UINT", "random seed"},
-    {"--max-steps", "max_steps", "INT", "step limit (0: 50 x free cells / drones)"},
+    {"--max-steps", "max_steps", "INT", "step limit (0: 50 x free cells / drones, at least 5 x free cells)"},
     {"--relay", "relay", "BOOLEAN", "multi-hop relay of map deltas (true/false)"},
 };
 
