@@ -115,9 +115,10 @@ TEST(RunRecorder, EveryMessageInCdrOnItsTopic) {
   std::uint64_t deltas = 0, delta_bytes_moves = 0;
   std::set<std::string> topics;
   for (const auto& [id, c] : reader.channels()) topics.insert(c.topic);
-  for (const char* t : {"/world/grid", "/world/scene", "/world/metrics", "/world/events",
-                        "/world/positions", "/dds/12/hexswarm_tick", "/dds/12/hexswarm_observation",
-                        "/dds/12/hexswarm_move", "/dds/11/hexswarm_intent"}) {
+  for (const char* t : {"/world/grid", "/world/scene", "/world/borders", "/world/metrics",
+                        "/world/events", "/world/positions", "/dds/12/hexswarm_tick",
+                        "/dds/12/hexswarm_observation", "/dds/12/hexswarm_move",
+                        "/dds/11/hexswarm_intent"}) {
     EXPECT_TRUE(topics.count(t)) << t;
   }
   reader.ForEachMessage([&](const mcap::MessageView& msg) {
@@ -134,6 +135,14 @@ TEST(RunRecorder, EveryMessageInCdrOnItsTopic) {
     if (c.topic == "/dds/12/hexswarm_move") {
       delta_bytes_moves += cdr::Decode<MoveReport>(msg.data.data, msg.data.size).delta_bytes;
     }
+    const std::string text(reinterpret_cast<const char*>(msg.data.data), msg.data.size);
+    if (c.topic == "/world/scene") {  // the borders travel on their own channel
+      EXPECT_EQ(text.find("\"borders\""), std::string::npos);
+    }
+    if (c.topic == "/world/borders") {
+      EXPECT_NE(text.find("\"id\":\"borders\""), std::string::npos);
+      EXPECT_EQ(text.find("\"id\":\"drones\""), std::string::npos);
+    }
     if (c.topic == "/dds/12/hexswarm_tick") {
       const Tick t = cdr::Decode<Tick>(msg.data.data, msg.data.size);
       EXPECT_EQ(msg.log_time, std::uint64_t(t.step) * 100'000'000u);
@@ -146,6 +155,8 @@ TEST(RunRecorder, EveryMessageInCdrOnItsTopic) {
   EXPECT_EQ(counts["/dds/12/hexswarm_observation"], std::uint64_t(m.steps) * 6);
   EXPECT_EQ(counts["/world/grid"], std::uint64_t(m.steps) + 1);
   EXPECT_EQ(counts["/world/scene"], std::uint64_t(m.steps) + 1);
+  // At the start, then every kBordersEvery steps.
+  EXPECT_EQ(counts["/world/borders"], std::uint64_t(m.steps / kBordersEvery) + 1);
 }
 
 TEST(RunRecorder, AnInterruptedRunIsClosedReadable) {

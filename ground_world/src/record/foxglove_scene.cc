@@ -95,6 +95,14 @@ std::string EncodeScene(const SceneFrame& scene) {
   JsonWriter j;
   j.BeginObject().Key("deletions").BeginArray().EndArray().Key("entities").BeginArray();
   WriteDrones(j, scene);
+  if (!scene.borders.empty()) WriteBorders(j, scene);
+  j.EndArray().EndObject();
+  return j.Take();
+}
+
+std::string EncodeBorders(const SceneFrame& scene) {
+  JsonWriter j;
+  j.BeginObject().Key("deletions").BeginArray().EndArray().Key("entities").BeginArray();
   WriteBorders(j, scene);
   j.EndArray().EndObject();
   return j.Take();

@@ -9,6 +9,6 @@ add_library(hexswarm::run_record ALIAS hexswarm_run_record)
 target_include_directories(hexswarm_run_record PUBLIC
   $<BUILD_INTERFACE:${HEXSWARM_GROUND_WORLD_INCLUDE}>)
 target_link_libraries(hexswarm_run_record
-  PUBLIC hexswarm::world hexswarm::mcap
-  PRIVATE hexswarm::cdr hexswarm::foxglove hexswarm::app nlohmann_json::nlohmann_json
+  PUBLIC hexswarm::world hexswarm::mcap hexswarm::foxglove
+  PRIVATE hexswarm::cdr hexswarm::app nlohmann_json::nlohmann_json
     hexswarm::warnings)

@@ -20,11 +20,11 @@ ChannelSpec JsonSpec(const char* topic, const foxglove::JsonSchema& schema) {
 // The subarea borders on the square mapping of the grid (cell x + y * width
 // at [x, x + 1] x [y, y + 1]): unit edges between cells of different
 // subareas, joined into runs along each line.
-std::vector<double> Borders(const Grid& grid) {
+std::vector<foxglove::Segment> Borders(const Grid& grid) {
   const int w = grid.width();
   const int h = grid.height();
   const auto sub = [&](int x, int y) { return grid.SubareaOf(x + y * w); };
-  std::vector<double> out;
+  std::vector<foxglove::Segment> out;
   for (int x = 1; x < w; ++x) {  // vertical lines at x
     for (int y = 0; y < h;) {
       if (sub(x - 1, y) == sub(x, y)) {
@@ -33,7 +33,7 @@ std::vector<double> Borders(const Grid& grid) {
       }
       int end = y;
       while (end < h && sub(x - 1, end) != sub(x, end)) ++end;
-      out.insert(out.end(), {double(x), double(y), double(x), double(end)});
+      out.push_back({double(x), double(y), double(x), double(end)});
       y = end;
     }
   }
@@ -45,7 +45,7 @@ std::vector<double> Borders(const Grid& grid) {
       }
       int end = x;
       while (end < w && sub(end, y - 1) != sub(end, y)) ++end;
-      out.insert(out.end(), {double(x), double(y), double(end), double(y)});
+      out.push_back({double(x), double(y), double(end), double(y)});
       x = end;
     }
   }
@@ -85,6 +85,7 @@ RunRecorder::RunRecorder(const Scenario& scenario, std::vector<std::unique_ptr<R
   }
   grid_channel_ = AddChannel(JsonSpec(kGridTopic, foxglove::GridSchema()));
   scene_channel_ = AddChannel(JsonSpec(kSceneTopic, foxglove::SceneUpdateSchema()));
+  borders_channel_ = AddChannel(JsonSpec(kBordersTopic, foxglove::SceneUpdateSchema()));
   metrics_channel_ = AddChannel(JsonSpec(kMetricsTopic, foxglove::MetricsSchema()));
   events_channel_ = AddChannel(JsonSpec(kEventsTopic, foxglove::LogSchema()));
   positions_channel_ = AddChannel(JsonSpec(kPositionsTopic, foxglove::PositionsSchema()));
@@ -95,7 +96,7 @@ RunRecorder::RunRecorder(const Scenario& scenario, std::vector<std::unique_ptr<R
   move_ = AddCdrChannel<MoveReport>(l.control_domain, "hexswarm_move", l.global, false);
   heartbeat_ = AddCdrChannel<Heartbeat>(l.control_domain, "hexswarm_heartbeat", l.global, false);
   intent_ = AddCdrChannel<Intent>(l.long_range_domain, "hexswarm_intent", l.global, false);
-  borders_ = Borders(grid_);
+  borders_.borders = Borders(grid_);
   targets_.assign(static_cast<std::size_t>(s.drones), kNoCell);
   last_link_.assign(static_cast<std::size_t>(s.drones), 1);
 }
@@ -183,18 +184,24 @@ void RunRecorder::WriteState(const WorldRun& run, const std::vector<char>& link_
   if (closed_ || world_ == nullptr) return;
   const std::uint64_t t = options_.clock.LogTime(run.step());
   const int w = grid_.width();
-  foxglove::GridFrame grid;
+  foxglove::GridFrame& grid = grid_frame_;
   grid.time_ns = t;
   grid.width = static_cast<std::uint32_t>(w);
   grid.height = static_cast<std::uint32_t>(grid_.height());
-  grid.visits = run.visits();
-  grid.obstacle = obstacle_;
+  grid.visits.assign(run.visits().begin(), run.visits().end());
+  if (grid.obstacle.size() != obstacle_.size()) grid.obstacle = obstacle_;  // set at the start
   Emit(grid_channel_, t, foxglove::EncodeGrid(grid));
 
+  if (borders_step_ < 0 || run.step() - borders_step_ >= kBordersEvery) {
+    borders_.time_ns = t;
+    Emit(borders_channel_, t, foxglove::EncodeBorders(borders_));
+    borders_step_ = run.step();
+  }
+
   const int n = run.num_drones();
-  foxglove::SceneFrame scene;
+  foxglove::SceneFrame& scene = scene_frame_;
   scene.time_ns = t;
-  scene.drones.reserve(static_cast<std::size_t>(n));
+  scene.drones.clear();
   std::uint32_t live = 0;
   for (DroneId d = 0; d < n; ++d) {
     const CellIndex c = run.position(d);
@@ -211,9 +218,6 @@ void RunRecorder::WriteState(const WorldRun& run, const std::vector<char>& link_
     }
     scene.drones.push_back(m);
   }
-  for (std::size_t i = 0; i + 3 < borders_.size(); i += 4) {
-    scene.borders.push_back({borders_[i], borders_[i + 1], borders_[i + 2], borders_[i + 3]});
-  }
   Emit(scene_channel_, t, foxglove::EncodeScene(scene));
 
   const int free = world_->free_cells();
@@ -229,11 +233,11 @@ void RunRecorder::WriteState(const WorldRun& run, const std::vector<char>& link_
   m.live_drones = live;
   Emit(metrics_channel_, t, foxglove::EncodeMetrics(m));
 
-  foxglove::PositionsSample p;
+  foxglove::PositionsSample& p = positions_;
   p.time_ns = t;
   p.step = run.step();
   p.cells.assign(run.positions().begin(), run.positions().end());
-  p.link_up = link_up;
+  p.link_up.assign(link_up.begin(), link_up.end());
   p.trajectory_hash = run.trajectory_hash();
   Emit(positions_channel_, t, foxglove::EncodePositions(p));
 }

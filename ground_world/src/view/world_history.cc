@@ -50,12 +50,14 @@ std::string RawOrNull(const TimedPayload* p) { return p ? *p->payload : "null"; 
 }  // namespace
 
 bool IsStateTopic(const std::string& topic) {
-  return topic == kGridTopic || topic == kSceneTopic || topic == kMetricsTopic;
+  return topic == kGridTopic || topic == kSceneTopic || topic == kBordersTopic ||
+         topic == kMetricsTopic;
 }
 
 std::vector<TimedPayload>* WorldHistory::Frames(const std::string& topic) {
   if (topic == kGridTopic) return &grid_;
   if (topic == kSceneTopic) return &scene_;
+  if (topic == kBordersTopic) return &borders_;
   if (topic == kMetricsTopic) return &metrics_;
   return nullptr;
 }
@@ -137,6 +139,7 @@ std::string WorldHistory::FrameJson(std::optional<std::int64_t> step,
          ",\"log_time\":" + (at ? "\"" + std::to_string(at->log_time) + "\"" : "null") +
          ",\"grid\":" + RawOrNull(LatestAt(kGridTopic, t)) +
          ",\"scene\":" + RawOrNull(LatestAt(kSceneTopic, t)) +
+         ",\"borders\":" + RawOrNull(LatestAt(kBordersTopic, t)) +
          ",\"metrics\":" + RawOrNull(LatestAt(kMetricsTopic, t)) +
          ",\"curve\":" + dump(curve) + ",\"events\":" + dump(events) +
          ",\"event_count\":" + std::to_string(count) + "}";

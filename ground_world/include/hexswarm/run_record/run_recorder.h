@@ -8,7 +8,10 @@
 //                     of the world's cell x + y * width
 //   /world/scene      foxglove.SceneUpdate: drones (red while the link is
 //                     down, a line to their target cell when an intent named
-//                     one), subarea borders
+//                     one)
+//   /world/borders    foxglove.SceneUpdate: the subarea borders, which never
+//                     change: at the first step and every kBordersEvery steps
+//                     after it (so that a viewer that seeks finds them)
 //   /world/metrics    hexswarm.Metrics: coverage, redundant visits, messages
 //                     and bytes of the step, live drones
 //   /world/events     foxglove.Log: run start and end, links down and up
@@ -36,6 +39,7 @@
 #include <vector>
 
 #include "hexswarm/core/grid.h"
+#include "hexswarm/record/foxglove.h"
 #include "hexswarm/record/step_clock.h"
 #include "hexswarm/run_record/record_sink.h"
 #include "hexswarm/scenario/scenario.h"
@@ -46,6 +50,8 @@ namespace hexswarm::run_record {
 
 inline constexpr char kGridTopic[] = "/world/grid";
 inline constexpr char kSceneTopic[] = "/world/scene";
+inline constexpr char kBordersTopic[] = "/world/borders";
+inline constexpr int kBordersEvery = 100;
 inline constexpr char kMetricsTopic[] = "/world/metrics";
 inline constexpr char kEventsTopic[] = "/world/events";
 inline constexpr char kPositionsTopic[] = "/world/positions";
@@ -118,14 +124,20 @@ class RunRecorder : public RunObserver, public MessageTap {
   std::vector<std::unique_ptr<RecordSink>> sinks_;
   RecorderOptions options_;
   bool closed_ = false;
-  Channel grid_channel_, scene_channel_, metrics_channel_, events_channel_, positions_channel_;
+  Channel grid_channel_, scene_channel_, borders_channel_, metrics_channel_, events_channel_,
+      positions_channel_;
   Channel tick_, observation_, move_, heartbeat_, intent_;
   std::unordered_map<std::int32_t, Channel> deltas_;  // by zone
   std::vector<std::uint8_t> cdr_;                      // reused
   // The run as seen so far.
   const World* world_ = nullptr;
   std::vector<std::uint8_t> obstacle_;
-  std::vector<double> borders_;  // x0 y0 x1 y1 per segment
+  foxglove::SceneFrame borders_;  // the subarea borders, no drones
+  Step borders_step_ = -1;        // when they were last written
+  // Reused from step to step.
+  foxglove::GridFrame grid_frame_;
+  foxglove::SceneFrame scene_frame_;
+  foxglove::PositionsSample positions_;
   std::vector<CellIndex> targets_;
   std::vector<char> last_link_;
   Step step_ = 0;

@@ -67,9 +67,10 @@ function segments(lines) {
   return out;
 }
 
-// { drones: [{ id, x, y, colour, linkUp }], targets: [[x0,y0,x1,y1]], borders, time }
+// { drones: [{ id, x, y, colour, linkUp }], targets: [[x0,y0,x1,y1]], borders, time };
+// borders null when the message has no "borders" entity (they come on their own channel).
 export function decodeScene(msg) {
-  const scene = { drones: [], targets: [], borders: [], time: 0n };
+  const scene = { drones: [], targets: [], borders: null, time: 0n };
   for (const entity of msg.entities ?? []) {
     if (entity.id === "drones") {
       scene.time = timeNs(entity.timestamp);

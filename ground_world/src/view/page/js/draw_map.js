@@ -95,7 +95,7 @@ export function drawMap(canvas, state) {
   ctx.drawImage(cellImage, g.left, g.top, g.width, g.height);
   const scene = state.scene;
   if (scene) {
-    strokeSegments(ctx, g, scene.borders, "rgba(230,230,230,0.85)", Math.max(1, g.scale * 0.08));
+    strokeSegments(ctx, g, state.borders, "rgba(230,230,230,0.85)", Math.max(1, g.scale * 0.08));
     strokeSegments(ctx, g, scene.targets, "rgba(255,204,0,0.75)", Math.max(1, g.scale * 0.12));
     drawDrones(ctx, g, grid, scene);
   }

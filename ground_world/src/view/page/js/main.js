@@ -7,7 +7,8 @@ import { drawMap } from "./draw_map.js";
 import { FoxgloveConnection } from "./foxglove_ws.js";
 import { showConnection, showMode, updatePanels } from "./panels.js";
 import { ReplayControls } from "./scrubber.js";
-import { applyEvent, applyFrame, applyGrid, applyMetrics, applyScene, createState } from "./state.js";
+import { applyBorders, applyEvent, applyFrame, applyGrid, applyMetrics, applyScene, createState }
+  from "./state.js";
 
 const INFO_POLL_MS = 1000;
 const state = createState();
@@ -46,7 +47,7 @@ function refetch(step) {
 
 // Grids and scenes are decoded when drawn, so that those a busy page skips
 // cost nothing; metrics and events at once (the curve and the list keep all).
-const pending = { grid: null, scene: null };
+const pending = { grid: null, scene: null, borders: null };
 
 function parse(bytes) {
   const t0 = performance.now();
@@ -57,8 +58,9 @@ function parse(bytes) {
 
 function decodePending() {
   if (pending.grid) applyGrid(state, parse(pending.grid));
+  if (pending.borders) applyBorders(state, parse(pending.borders));
   if (pending.scene) applyScene(state, parse(pending.scene));
-  pending.grid = pending.scene = null;
+  pending.grid = pending.scene = pending.borders = null;
 }
 
 function onMessage(topic, logTime, bytes) {
@@ -67,8 +69,8 @@ function onMessage(topic, logTime, bytes) {
     if (!state.scene) state.dirty = state.mapDirty = true;
     return;
   }
-  if (topic === "/world/scene") {
-    pending.scene = bytes;
+  if (topic === "/world/scene" || topic === "/world/borders") {
+    pending[topic === "/world/scene" ? "scene" : "borders"] = bytes;
     state.dirty = state.mapDirty = true;
     return;
   }
@@ -145,7 +147,8 @@ async function start() {
   onInfo(await getInfo());
   applyFrame(state, await getFrame(null));
   const url = `${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/`;
-  new FoxgloveConnection(url, ["/world/grid", "/world/scene", "/world/metrics", "/world/events"], {
+  new FoxgloveConnection(url, ["/world/grid", "/world/scene", "/world/borders", "/world/metrics",
+                                "/world/events"], {
     onMessage,
     onState: (connected) => showConnection(connected),
     onStatus: (level, text) => console.warn("server:", text),

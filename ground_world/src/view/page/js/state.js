@@ -9,6 +9,7 @@ export function createState() {
     info: null,          // /api/info
     grid: null,          // decodeGrid()
     scene: null,         // decodeScene()
+    borders: [],         // [[x0,y0,x1,y1]]: /world/borders, or an older file's scene
     metrics: null,       // the latest hexswarm.Metrics message
     curve: [],           // [step, coverage %], by step
     events: [],          // { step, level, name, message }, oldest first
@@ -27,6 +28,13 @@ export function applyGrid(state, msg) {
 
 export function applyScene(state, msg) {
   state.scene = decodeScene(msg);
+  if (state.scene.borders) state.borders = state.scene.borders;
+  state.dirty = state.mapDirty = true;
+}
+
+// A /world/borders message: a scene of the "borders" entity alone.
+export function applyBorders(state, msg) {
+  state.borders = decodeScene(msg).borders ?? [];
   state.dirty = state.mapDirty = true;
 }
 
@@ -65,7 +73,11 @@ export function applyFrame(state, frame) {
   const ahead = state.metrics && state.metrics.step > n;
   if (!ahead) {
     if (frame.grid) state.grid = decodeGrid(frame.grid);
-    if (frame.scene) state.scene = decodeScene(frame.scene);
+    if (frame.borders) state.borders = decodeScene(frame.borders).borders ?? [];
+    if (frame.scene) {
+      state.scene = decodeScene(frame.scene);
+      if (state.scene.borders) state.borders = state.scene.borders;
+    }
     if (frame.metrics) {
       state.metrics = frame.metrics;
       state.stepTimes.set(String(timeNs(frame.metrics.timestamp)), frame.metrics.step);

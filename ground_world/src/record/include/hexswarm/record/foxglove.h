@@ -75,8 +75,12 @@ struct SceneFrame {
   std::vector<Segment> borders;
 };
 // Entities: "drones" (a sphere and an id label per drone, a line to its
-// target), "borders" (one line list); both replace the previous frame's.
+// target) and, when the frame has borders, "borders" (one line list); each
+// replaces the previous frame's entity of its id.
 std::string EncodeScene(const SceneFrame& scene);
+// A SceneUpdate of the "borders" entity alone (the frame's drones unused):
+// what a recorder writes on its own channel, since borders never change.
+std::string EncodeBorders(const SceneFrame& scene);
 
 enum class EventLevel : std::uint8_t { kDebug = 1, kInfo = 2, kWarning = 3, kError = 4 };
 

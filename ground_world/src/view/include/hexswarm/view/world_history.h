@@ -1,7 +1,8 @@
 // What a view remembers of the world channels (the contract's /world/grid,
-// /world/scene, /world/metrics, /world/events) so that a page can be drawn
-// at any step: the coverage curve, the events, and the grid and scene
-// frames — every frame of a replay, or the latest of a live run. Its
+// /world/scene, /world/borders, /world/metrics, /world/events) so that a
+// page can be drawn at any step: the coverage curve, the events, and the
+// grid, scene and borders frames — every frame of a replay, or the latest of
+// a live run. Its
 // FrameJson() is the page's GET /api/frame reply. Not thread-safe (its
 // owner locks).
 #ifndef HEXSWARM_VIEW_WORLD_HISTORY_H_
@@ -19,6 +20,7 @@ namespace hexswarm::view {
 
 inline constexpr char kGridTopic[] = "/world/grid";
 inline constexpr char kSceneTopic[] = "/world/scene";
+inline constexpr char kBordersTopic[] = "/world/borders";  // written now and then
 inline constexpr char kMetricsTopic[] = "/world/metrics";
 inline constexpr char kEventsTopic[] = "/world/events";
 
@@ -70,9 +72,10 @@ class WorldHistory {
   const TimedPayload* LatestAt(const std::string& topic, std::uint64_t log_time) const;
   std::size_t ignored() const { return ignored_; }
 
-  // {"step", "log_time", "grid", "scene", "metrics", "curve", "events",
-  //  "event_count"} at `step` (the latest when nullopt); grid, scene and
-  // metrics are the messages as published (null when none yet).
+  // {"step", "log_time", "grid", "scene", "borders", "metrics", "curve",
+  //  "events", "event_count"} at `step` (the latest when nullopt); grid,
+  // scene, borders and metrics are the messages as published (null when
+  // none yet).
   std::string FrameJson(std::optional<std::int64_t> step, std::size_t max_events = 200) const;
 
  private:
@@ -87,7 +90,7 @@ class WorldHistory {
   std::size_t max_events_;
   std::vector<StepPoint> steps_;
   std::vector<EventEntry> events_;
-  std::vector<TimedPayload> grid_, scene_, metrics_;
+  std::vector<TimedPayload> grid_, scene_, borders_, metrics_;
   std::size_t ignored_ = 0;
 };
 
