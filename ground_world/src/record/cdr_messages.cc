@@ -11,8 +11,11 @@ CdrWriter::CdrWriter(std::vector<std::uint8_t>* out) : out_(out) {
 }
 
 void CdrWriter::Put(std::uint64_t v, std::size_t n) {
-  while ((out_->size() - kEncapsulation) % n != 0) out_->push_back(0);
-  for (std::size_t i = 0; i < n; ++i) out_->push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+  const std::size_t pad = (n - (out_->size() - kEncapsulation) % n) % n;
+  const std::size_t at = out_->size() + pad;
+  out_->resize(at + n);  // the padding zeroed; one growth check, not one per byte
+  std::uint8_t* p = out_->data() + at;
+  for (std::size_t i = 0; i < n; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 
 void CdrWriter::String(const std::string& v, std::size_t bound, const char* what) {

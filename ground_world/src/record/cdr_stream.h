@@ -35,7 +35,7 @@ class CdrWriter {
   void U64(const std::uint64_t& v) { Put(v, 8); }
   // A bounded sequence: its length, then each element through `element`.
   template <typename T, typename F>
-  void Sequence(const std::vector<T>& v, std::size_t bound, std::size_t /*element_size*/,
+  void Sequence(const std::vector<T>& v, std::size_t bound, std::size_t element_size,
                 const char* what, F&& element) {
     if (v.size() > bound) {
       throw CdrError(0,
@@ -44,6 +44,7 @@ class CdrWriter {
                      ExitCode::kFailure);
     }
     U32(static_cast<std::uint32_t>(v.size()));
+    out_->reserve(out_->size() + v.size() * element_size + 8);
     for (const T& e : v) element(e);
   }
   // A bounded string: its length with the NUL, its bytes, the NUL.

@@ -120,13 +120,15 @@ void ChunkCompressor::Compress(ByteView in, std::vector<std::uint8_t>* out) {
       out->assign(in.data, in.data + in.size);
       return;
     case Compression::kZstd: {
-      out->resize(ZSTD_compressBound(in.size));
-      const std::size_t n = ZSTD_compressCCtx(contexts_->zstd, out->data(), out->size(), in.data,
-                                              in.size, level_ == 0 ? ZSTD_CLEVEL_DEFAULT : level_);
+      const std::size_t bound = ZSTD_compressBound(in.size);
+      if (scratch_.size() < bound) scratch_.resize(bound);
+      const std::size_t n =
+          ZSTD_compressCCtx(contexts_->zstd, scratch_.data(), bound, in.data, in.size,
+                            level_ == 0 ? ZSTD_CLEVEL_DEFAULT : level_);
       if (ZSTD_isError(n))
         throw McapError(0, kChunk, std::string("zstd: ") + ZSTD_getErrorName(n),
                         ExitCode::kFailure);
-      out->resize(n);
+      out->assign(scratch_.data(), scratch_.data() + n);
       return;
     }
     case Compression::kLz4: {

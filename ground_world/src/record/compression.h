@@ -28,6 +28,9 @@ class ChunkCompressor {
   Compression compression_;
   int level_;
   std::unique_ptr<Contexts> contexts_;
+  // Sized to the largest bound so far: compressing into it zeroes nothing
+  // (resizing *out up to the bound would zero it again for every chunk).
+  std::vector<std::uint8_t> scratch_;
 };
 
 // Decompresses a chunk's records. The output grows with what the input really
