@@ -189,6 +189,20 @@ TEST(DrillSpecTest, RefusesWhatGeneratedBadInputGotThrough) {
             "(accepted)");
 }
 
+// Found by drill_spec_fuzz (tests/fuzz): yaml-cpp's LoadAll looped forever,
+// growing, on a ',' outside a flow collection; now a ConfigError at once.
+TEST(DrillSpecTest, RefusesACommaOutsideAFlowCollection) {
+  for (const std::string yaml : {",", "[a],", "{name: t},\nagents: 2\n"}) {
+    try {
+      ParseDrill(yaml);
+      ADD_FAILURE() << "accepted: " << yaml;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "drill") << yaml;
+      EXPECT_NE(std::string(e.what()).find("','"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(DrillSpecTest, ADrillFileMustBeARegularFile) {
   for (const char* path : {"/", "/dev/zero", "/nonexistent/drill.yaml"}) {
     try {

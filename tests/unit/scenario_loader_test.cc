@@ -117,7 +117,13 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"alpha: .nan", "alpha", ".nan"},
                       BadCase{"mtbf: 1e300", "mtbf", "1e300"},
                       BadCase{"pso: {max_speed: 1e12}", "pso.max_speed", "1e12"},
-                      BadCase{"width: 4096\nheight: 4096", "width", "16777216 cells"}));
+                      BadCase{"width: 4096\nheight: 4096", "width", "16777216 cells"},
+                      // Found by scenario_loader_fuzz (tests/fuzz): yaml-cpp's
+                      // LoadAll looped forever, growing, on a ',' outside a
+                      // flow collection.
+                      BadCase{",", "(scenario)", "','"},
+                      BadCase{"{width: 10},", "(scenario)", "','"},
+                      BadCase{"# The PSO bline under the &x [1t: 12\n,d", "(scenario)", "','"}));
 
 TEST(ScenarioLoader, AnOverrideBelowAScalarNamesItsKey) {
   try {

@@ -1,7 +1,11 @@
 #include "hexswarm/scenario/strict_yaml.h"
 
+#include <algorithm>
 #include <set>
+#include <sstream>
 #include <vector>
+
+#include <yaml-cpp/eventhandler.h>
 
 #include "hexswarm/core/errors.h"
 
@@ -42,21 +46,62 @@ void Walk(const YAML::Node& node, const std::string& what, const std::string& pa
   }
 }
 
+
+// Where each document starts, and nothing else.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  std::vector<YAML::Mark> starts;
+};
+
+// How many documents `text` holds, counting at most 2. yaml-cpp 0.7's
+// LoadAll never ends (and grows without bound) on a ',' outside a flow
+// collection (",", "{a: 1},"): its parser reports an empty document there
+// without consuming the token, so a document starting where the previous one
+// did is that error.
+int CountDocuments(const std::string& text, const std::string& what, const std::string& origin) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts handler;
+  for (int call = 0; call < 3 && parser.HandleNextDocument(handler); ++call) {
+    const auto& s = handler.starts;
+    if (s.size() >= 2 && s[s.size() - 1].pos == s[s.size() - 2].pos) {
+      const YAML::Mark& m = s.back();
+      throw ConfigError(what, origin, "valid YAML: yaml-cpp: error at line " +
+                                          std::to_string(m.line + 1) + ", column " +
+                                          std::to_string(m.column + 1) +
+                                          ": ',' outside a flow collection");
+    }
+  }
+  return static_cast<int>(std::min<std::size_t>(handler.starts.size(), 2));
+}
+
 }  // namespace
 
 YAML::Node LoadStrictYaml(const std::string& text, const std::string& what,
                           const std::string& origin) {
-  std::vector<YAML::Node> docs;
+  // Not YAML::LoadAll, which can loop forever (CountDocuments).
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    if (CountDocuments(text, what, origin) > 1) {
+      throw ConfigError(what, origin + " (2 YAML documents or more)",
+                        "one YAML document (no second '---')");
+    }
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(what, origin, std::string("valid YAML: ") + e.what());
   }
-  if (docs.size() > 1) {
-    throw ConfigError(what, origin + " (" + std::to_string(docs.size()) + " YAML documents)",
-                      "one YAML document (no second '---')");
-  }
-  YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
   CheckStrictYaml(root, what, "");
   return root;
 }
