@@ -13,6 +13,7 @@ option(HEXSWARM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 include(cmake/HexswarmWarnings.cmake)
 include(cmake/HexswarmSanitize.cmake)
+include(cmake/HexswarmFuzzers.cmake)
 
 # The install layout (GNUInstallDirs: bin, lib, share), which the programs'
 # lookups follow (hexswarm/app/install_paths.h) and `cmake --install build

@@ -25,16 +25,6 @@ target_link_libraries(hexswarm_mcap
   PUBLIC hexswarm::core
   PRIVATE PkgConfig::HEXSWARM_ZSTD PkgConfig::HEXSWARM_LZ4 hexswarm::warnings)
 
-# libFuzzer builds (tests/record/mcap_reader_fuzz.cc): the reader is
-# instrumented for coverage. Clang only; off by default.
-option(HEXSWARM_FUZZERS "Build the libFuzzer targets (clang)" OFF)
-if(HEXSWARM_FUZZERS)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "HEXSWARM_FUZZERS needs clang (CXX=clang++)")
-  endif()
-  target_compile_options(hexswarm_mcap PRIVATE -fsanitize=fuzzer-no-link)
-endif()
-
 # Text files compiled in as string constants: the IDL (the `omgidl` schema of
 # the CDR channels) and the Foxglove JSON schemas. CMake re-runs when one
 # changes.

@@ -1,0 +1,3 @@
+name: x
+workload: swarm
+scenario: {width: "-5"}

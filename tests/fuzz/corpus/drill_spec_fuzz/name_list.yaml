@@ -1,0 +1,2 @@
+name: [a]
+agents: 2

@@ -1,0 +1,2 @@
+width: -5
+radius: .nan

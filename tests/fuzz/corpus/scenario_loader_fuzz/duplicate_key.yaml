@@ -1,0 +1,2 @@
+width: 12
+width: 13
