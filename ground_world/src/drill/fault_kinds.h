@@ -97,6 +97,9 @@ struct FaultHandler {
 // run on the hosts, and it is in place (gone). network_faults.cc.
 void ApplyNetwork(FaultActions& drill, const Fault& f, int index);
 void UndoNetwork(FaultActions& drill, const Fault& f, int index);
+// The undo commands of a fault that holds its hosts' egress root qdisc
+// (rate's tbf, the netem faults): delete it. network_faults.cc.
+std::vector<HostCommand> RootQdiscUndo(const Fault& f, int index, const FaultSite& site);
 
 // Every kind, in the order docs/DRILLS.md lists them.
 const std::vector<FaultHandler>& FaultHandlers();

@@ -82,14 +82,6 @@ std::vector<HostCommand> NetemApply(const Fault& f, int, const FaultSite& site) 
   return out;
 }
 
-std::vector<HostCommand> NetemUndo(const Fault& f, int, const FaultSite& site) {
-  std::vector<HostCommand> out;
-  for (const auto& h : AffectedHosts(f, site.agents)) {
-    out.push_back({h, {"tc", "qdisc", "del", "dev", "eth0", "root"}, ""});
-  }
-  return out;
-}
-
 bool HoldsRootQdisc(FaultKind k) {
   return k == FaultKind::kRate || NeedsNetem(k);
 }
@@ -140,13 +132,14 @@ void CheckKernel(const DrillSpec& spec, const doctor::Feature& netem) {
 
 std::vector<FaultHandler> NetemFaultHandlers() {
   return {
-      {"delay", FaultKind::kDelay, &ParseDelay, &NetemApply, &NetemUndo, &ApplyNetwork, &UndoNetwork},
-      {"jitter", FaultKind::kJitter, &ParseJitter, &NetemApply, &NetemUndo, &ApplyNetwork,
+      {"delay", FaultKind::kDelay, &ParseDelay, &NetemApply, &RootQdiscUndo, &ApplyNetwork,
        &UndoNetwork},
-      {"reorder", FaultKind::kReorder, &ParseReorder, &NetemApply, &NetemUndo, &ApplyNetwork,
+      {"jitter", FaultKind::kJitter, &ParseJitter, &NetemApply, &RootQdiscUndo, &ApplyNetwork,
        &UndoNetwork},
-      {"duplicate", FaultKind::kDuplicate, &ParseDuplicate, &NetemApply, &NetemUndo, &ApplyNetwork,
+      {"reorder", FaultKind::kReorder, &ParseReorder, &NetemApply, &RootQdiscUndo, &ApplyNetwork,
        &UndoNetwork},
+      {"duplicate", FaultKind::kDuplicate, &ParseDuplicate, &NetemApply, &RootQdiscUndo,
+       &ApplyNetwork, &UndoNetwork},
   };
 }
 

@@ -148,14 +148,6 @@ std::vector<HostCommand> RateCommands(const Fault& f, int, const FaultSite& site
   return out;
 }
 
-std::vector<HostCommand> RateUndo(const Fault& f, int, const FaultSite& site) {
-  std::vector<HostCommand> out;
-  for (const auto& h : AffectedHosts(f, site.agents)) {
-    out.push_back({h, {"tc", "qdisc", "del", "dev", "eth0", "root"}, ""});
-  }
-  return out;
-}
-
 // cut_domain: one DDS domain's RTPS ports dropped both ways.
 void ParseCut(const FaultArgs& args, Fault* f) {
   args.Only({"hosts", "domains"});
@@ -171,6 +163,15 @@ std::vector<HostCommand> CutCommands(const Fault& f, int index, const FaultSite&
 }
 
 }  // namespace
+
+std::vector<HostCommand> RootQdiscUndo(const Fault& f, int, const FaultSite& site) {
+  std::vector<HostCommand> out;
+  for (const auto& h : AffectedHosts(f, site.agents)) {
+    out.push_back({h, {"tc", "qdisc", "del", "dev", "eth0", "root"}, ""});
+  }
+  return out;
+}
+
 
 void ApplyNetwork(FaultActions& drill, const Fault& f, int index) {
   drill.SetActive(index, true);
@@ -191,7 +192,7 @@ std::vector<FaultHandler> NetworkFaultHandlers() {
        &UndoNetwork},
       {"bursty_loss", FaultKind::kBurstyLoss, &ParseBursty, &BurstyCommands, &DeleteTable,
        &ApplyBursty, &UndoBursty},
-      {"rate", FaultKind::kRate, &ParseRate, &RateCommands, &RateUndo, &ApplyNetwork,
+      {"rate", FaultKind::kRate, &ParseRate, &RateCommands, &RootQdiscUndo, &ApplyNetwork,
        &UndoNetwork},
       {"cut_domain", FaultKind::kCutDomain, &ParseCut, &CutCommands, &DeleteTable, &ApplyNetwork,
        &UndoNetwork},
