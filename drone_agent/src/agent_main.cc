@@ -54,14 +54,8 @@ int RunOne(const AgentFlags& flags, const hexswarm::Scenario& scenario, const he
   options.scenario = fingerprint.text;
   const hexswarm::DdsEndpointConfig config = hexswarm::MakeRunConfig(flags.naming, id);
   if (flags.log.Enabled(hexswarm::LogLevel::kDebug)) {
-    std::string files;
-    for (const auto& [name, path] : config.vendor_files) files += " " + name + "=" + path;
-    flags.log.Debug("drone_agent " + std::to_string(id) + ": vendor " + vendor + ", domains " +
-                    std::to_string(config.qos.domains.short_range) + "/" +
-                    std::to_string(config.qos.domains.long_range) + "/" +
-                    std::to_string(config.qos.domains.control) + ", partitions " +
-                    config.qos.partitions.global + "; discovery " +
-                    hexswarm::DiscoveryText(flags.naming.discovery) + "; vendor files" + files);
+    flags.log.Debug("drone_agent " + std::to_string(id) + ": " +
+                    hexswarm::DescribeRunConfig(config, flags.naming, vendor));
   }
   auto transport = hexswarm::CreateSwarmTransport(vendor, config);
   auto link = hexswarm::CreateAgentWorldLink(vendor, config);

@@ -68,4 +68,15 @@ DdsEndpointConfig MakeRunConfig(const RunNaming& naming, DroneId drone) {
   return config;
 }
 
+std::string DescribeRunConfig(const DdsEndpointConfig& config, const RunNaming& naming,
+                              const std::string& vendor) {
+  std::string files;
+  for (const auto& [name, path] : config.vendor_files) files += " " + name + "=" + path;
+  return "vendor " + vendor + ", domains " + std::to_string(config.qos.domains.short_range) +
+         " (short range), " + std::to_string(config.qos.domains.long_range) + " (long range), " +
+         std::to_string(config.qos.domains.control) + " (world link); partitions " +
+         config.qos.partitions.global + ", " + config.qos.partitions.zone_prefix +
+         "*; discovery " + DiscoveryText(naming.discovery) + "; vendor files" + files;
+}
+
 }  // namespace hexswarm

@@ -77,15 +77,8 @@ std::unique_ptr<RunProgress> MakeProgress(const char* who, const Log& log) {
 void LogRunNaming(const Log& log, const char* who, const std::string& vendor,
                   const RunNaming& naming) {
   if (!log.Enabled(LogLevel::kDebug)) return;
-  const DdsEndpointConfig c = MakeRunConfig(naming, -1);
-  std::string files;
-  for (const auto& [name, path] : c.vendor_files) files += " " + name + "=" + path;
-  log.Debug(std::string(who) + ": vendor " + vendor + ", domains " +
-            std::to_string(c.qos.domains.short_range) + " (short range), " +
-            std::to_string(c.qos.domains.long_range) + " (long range), " +
-            std::to_string(c.qos.domains.control) + " (world link); partitions " +
-            c.qos.partitions.global + ", " + c.qos.partitions.zone_prefix + "*; discovery " +
-            DiscoveryText(naming.discovery) + "; vendor files" + files);
+  log.Debug(std::string(who) + ": " +
+            DescribeRunConfig(MakeRunConfig(naming, -1), naming, vendor));
 }
 
 void PrintRun(const DdsRunFlags& flags, const RunMetrics& m, const WorldNodeStats& s) {

@@ -56,6 +56,12 @@ int DomainBaseFor(int number);
 // unreadable files.
 DdsEndpointConfig MakeRunConfig(const RunNaming& naming, DroneId drone);
 
+// What an endpoint made by MakeRunConfig runs with, for a debug line:
+// "vendor V, domains 30 (short range), 31 (long range), 32 (world link);
+// partitions P, P_zone_*; discovery D; vendor files name=path ...".
+std::string DescribeRunConfig(const DdsEndpointConfig& config, const RunNaming& naming,
+                              const std::string& vendor);
+
 }  // namespace hexswarm
 
 #endif  // HEXSWARM_NODE_RUN_CONFIG_H_
