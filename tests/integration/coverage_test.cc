@@ -157,18 +157,25 @@ TEST_P(Coverage, RegionsWalledAgainstTheEdge) {
   ExpectFinished(sim.Run(), "walled regions");
 }
 
+// An algorithm with its defaults on a random map of this size.
+Scenario DefaultsOn(Algorithm algorithm, int width, int height, int drones, double obstacles,
+                    std::uint64_t seed) {
+  Scenario s;
+  s.agent.algorithm = algorithm;
+  ApplyAlgorithmDefaults(&s.agent);
+  s.grid.kind = DefaultGrid(s.agent.algorithm);
+  s.grid.width = width;
+  s.grid.height = height;
+  s.drones = drones;
+  s.obstacles = obstacles;
+  s.seed = seed;
+  return s;
+}
+
 // Regression cases. With the literal rule qrnn-src deadlocked here, 1 cell
 // unvisited at the step limit (1,173 steps).
 TEST(CoverageRegression, QrnnSrcOnA37By53MapWith61Drones) {
-  Scenario s;
-  s.agent.algorithm = Algorithm::kQrnnSrc;
-  ApplyAlgorithmDefaults(&s.agent);
-  s.grid.kind = DefaultGrid(s.agent.algorithm);
-  s.grid.width = 37;
-  s.grid.height = 53;
-  s.drones = 61;
-  s.obstacles = 0.27;
-  s.seed = 2;
+  const Scenario s = DefaultsOn(Algorithm::kQrnnSrc, 37, 53, 61, 0.27, 2);
   Simulation sim(s);
   const RunMetrics m = sim.Run();
   EXPECT_TRUE(m.finished) << m.unvisited_cells << " unvisited after " << m.steps << " steps";
@@ -180,15 +187,7 @@ TEST(CoverageRegression, QrnnSrcOnA37By53MapWith61Drones) {
 // used to be (2 cells of a subarea's pocket, reachable only through the
 // subarea above, were left). The limit is at least 5 x free cells now.
 TEST(CoverageRegression, QrnnNeedsMoreThanTheSharedStepBudget) {
-  Scenario s;
-  s.agent.algorithm = Algorithm::kQrnn;
-  ApplyAlgorithmDefaults(&s.agent);
-  s.grid.kind = DefaultGrid(s.agent.algorithm);
-  s.grid.width = 70;
-  s.grid.height = 100;
-  s.drones = 61;
-  s.obstacles = 0.33;
-  s.seed = 41;
+  const Scenario s = DefaultsOn(Algorithm::kQrnn, 70, 100, 61, 0.33, 41);
   Simulation sim(s);
   const RunMetrics m = sim.Run();
   EXPECT_GT(m.steps, 50 * m.free_cells / s.drones);
